@@ -1,0 +1,149 @@
+# luz - a C99 ray tracer for POV-Ray's scene language.
+# Non-recursive: each module lists its sources in src/<module>/module.mk.
+# User variables (CC, CFLAGS, CPPFLAGS, LDFLAGS, PREFIX, DESTDIR) stay the user's;
+# project flags are composed in front of them.
+
+ifeq ($(origin CC),default)
+CC = cc
+endif
+CFLAGS ?= -O2 -g
+PREFIX ?= /usr/local
+DESTDIR ?=
+PKG_CONFIG ?= pkg-config
+V ?= 0
+
+LZ_WARN := -std=c99 -Wall -Wextra -pedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes
+ifeq ($(WERROR),1)
+LZ_WARN += -Werror
+endif
+LZ_CPPFLAGS := -Iinclude -Isrc -D_POSIX_C_SOURCE=200809L
+LZ_CFLAGS := $(LZ_WARN) -fPIC -fvisibility=hidden -DLUZ_BUILDING_SHARED -pthread
+LZ_LIBS := -lm -pthread
+
+ALL_CFLAGS = $(LZ_CPPFLAGS) $(CPPFLAGS) $(LZ_CFLAGS) $(CFLAGS)
+
+ifeq ($(V),1)
+Q :=
+else
+Q := @
+endif
+
+LIB_SRC :=
+TEST_SRC :=
+include src/base/module.mk
+include src/math/module.mk
+include src/bvh/module.mk
+include src/geom/module.mk
+include src/scene/module.mk
+include src/parser/module.mk
+include src/shade/module.mk
+include src/light/module.mk
+include src/trace/module.mk
+include src/image/module.mk
+include src/api/module.mk
+
+CLI_SRC := src/cli/main.c src/cli/progress.c
+
+LIB_OBJ := $(LIB_SRC:%.c=build/obj/%.o)
+CLI_OBJ := $(CLI_SRC:%.c=build/obj/%.o)
+
+.PHONY: all clean install uninstall test unit crosscheck references run bench config tools
+all: build/luz build/libluz.a build/libluz.so tools
+
+build/obj/%.o: %.c
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $<")
+	$(Q)$(CC) $(ALL_CFLAGS) -MMD -MP -c $< -o $@
+
+build/libluz.a: $(LIB_OBJ)
+	@$(if $(Q),echo "  AR      $@")
+	$(Q)rm -f $@ && ar rcs $@ $^
+
+build/libluz.so: $(LIB_OBJ) src/luz.map
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -shared -Wl,--version-script=src/luz.map -o $@ $(LIB_OBJ) $(LZ_LIBS)
+
+build/luz: $(CLI_OBJ) build/libluz.a
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $(CLI_OBJ) build/libluz.a $(LZ_LIBS)
+
+# ---- tools ----
+TOOLS := build/tools/imgdiff
+tools: $(TOOLS)
+build/tools/imgdiff: build/obj/tools/imgdiff.o build/libluz.a
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $< build/libluz.a $(LZ_LIBS)
+
+# ---- run the default scene ----
+run: build/luz
+	./build/luz -o luz.png
+
+# ---- tests: own objects under build/test with sanitizers ----
+SAN_FLAGS ?= -O1 -g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+TEST_CFLAGS = $(LZ_CPPFLAGS) -Itests $(CPPFLAGS) $(LZ_WARN) -pthread $(SAN_FLAGS)
+TEST_LIB_OBJ := $(LIB_SRC:%.c=build/test/%.o)
+TEST_OBJ := $(TEST_SRC:%.c=build/test/%.o) build/test/tests/harness/runner.o build/test/registry.o
+
+build/test/%.o: %.c
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC [t]  $<")
+	$(Q)$(CC) $(TEST_CFLAGS) -MMD -MP -c $< -o $@
+
+build/test/registry.c: $(TEST_SRC) tests/harness/registry.sh
+	@mkdir -p $(dir $@)
+	$(Q)sh tests/harness/registry.sh $(TEST_SRC) > $@.tmp && mv $@.tmp $@
+
+build/test/registry.o: build/test/registry.c
+	$(Q)$(CC) $(TEST_CFLAGS) -c $< -o $@
+
+build/test/unit: $(TEST_OBJ) $(TEST_LIB_OBJ)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $^ -lm
+
+build/test/embed: tests/api/embed.c build/test/libluz-san.a
+	@mkdir -p $(dir $@)
+	$(Q)$(CC) -Iinclude $(LZ_WARN) $(SAN_FLAGS) -o $@ $< build/test/libluz-san.a -lm -pthread
+
+build/test/libluz-san.a: $(TEST_LIB_OBJ)
+	$(Q)rm -f $@ && ar rcs $@ $^
+
+build/test/luz: $(CLI_SRC:%.c=build/test/%.o) build/test/libluz-san.a
+	$(Q)$(CC) $(TEST_CFLAGS) -o $@ $^ -lm
+
+T ?=
+test: all build/test/unit build/test/embed build/test/luz
+	@sh tests/run.sh "$(T)"
+
+unit: build/test/unit
+	@./build/test/unit $(T)
+
+crosscheck: build/luz build/tools/imgdiff
+	@sh tools/crosscheck.sh
+
+references: build/luz build/tools/imgdiff
+	@sh tools/crosscheck.sh --references
+
+config:
+	@echo "CC=$(CC) CFLAGS=$(CFLAGS) PREFIX=$(PREFIX)"
+
+# ---- install ----
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib $(DESTDIR)$(PREFIX)/include \
+		$(DESTDIR)$(PREFIX)/lib/pkgconfig
+	install -m 755 build/luz $(DESTDIR)$(PREFIX)/bin/luz
+	install -m 644 build/libluz.a $(DESTDIR)$(PREFIX)/lib/libluz.a
+	install -m 755 build/libluz.so $(DESTDIR)$(PREFIX)/lib/libluz.so
+	install -m 644 include/luz.h $(DESTDIR)$(PREFIX)/include/luz.h
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|0.1.0|' src/luz.pc.in \
+		> $(DESTDIR)$(PREFIX)/lib/pkgconfig/luz.pc
+
+uninstall:
+	rm -f $(DESTDIR)$(PREFIX)/bin/luz $(DESTDIR)$(PREFIX)/lib/libluz.a \
+		$(DESTDIR)$(PREFIX)/lib/libluz.so $(DESTDIR)$(PREFIX)/include/luz.h \
+		$(DESTDIR)$(PREFIX)/lib/pkgconfig/luz.pc
+
+clean:
+	rm -rf build
+
+-include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d)

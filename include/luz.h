@@ -1,0 +1,351 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * luz.h - the whole public API of luz, a ray tracer that renders scenes
+ * written in a subset of POV-Ray 3.7's scene language, as POV-Ray would.
+ *
+ * Lifecycle (as Embree's): create a scene; fill it by loading a .pov file or
+ * string, or by the building calls; commit it (validates it and builds the
+ * acceleration structure); then render it or trace single rays through it,
+ * from any number of threads; destroy it.  Building calls after commit
+ * return LUZ_ERR_BAD_STATE.
+ *
+ * Conventions:
+ *   - Every fallible call returns a luz_status.  The library never prints,
+ *     exits or aborts.  The message of the last failing call on a scene is
+ *     luz_scene_last_error(); scene-file problems are also kept as a list of
+ *     diagnostics (severity, file, line, column, message).
+ *   - Inputs are copied before a call returns; returned pointers are borrowed
+ *     and stay valid until the next call on the same object, unless said.
+ *   - Destroying NULL is a no-op.
+ *   - Coordinates are POV-Ray's: left-handed, x right, y up, z into the screen.
+ *   - A committed scene is read-only and thread-safe; building calls on one
+ *     scene must be serialised by the caller.
+ */
+#ifndef LUZ_H
+#define LUZ_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(LUZ_BUILDING_SHARED) && defined(__GNUC__)
+#define LUZ_API __attribute__((visibility("default")))
+#else
+#define LUZ_API
+#endif
+
+#define LUZ_VERSION_MAJOR 0
+#define LUZ_VERSION_MINOR 1
+#define LUZ_VERSION_PATCH 0
+#define LUZ_VERSION_STRING "0.1.0"
+
+/* The library's version, to compare with LUZ_VERSION_STRING. */
+LUZ_API const char *luz_version_string(void);
+
+/* ------------------------------------------------------------------------ */
+/* Status and diagnostics                                                   */
+
+typedef enum luz_status {
+    LUZ_OK = 0,
+    LUZ_ERR_NOMEM,       /* an allocation failed; the object is unchanged and valid */
+    LUZ_ERR_INVALID_ARG, /* NULL where an object is needed, a negative size, NaN ... */
+    LUZ_ERR_BAD_STATE,   /* e.g. building after commit, rendering before it */
+    LUZ_ERR_IO,          /* a file could not be read or written */
+    LUZ_ERR_PARSE,       /* the scene text has errors (see the diagnostics) */
+    LUZ_ERR_UNSUPPORTED, /* a feature this build or this version of luz lacks */
+    LUZ_ERR_CANCELLED,   /* the progress callback asked to stop */
+    LUZ_STATUS_COUNT
+} luz_status;
+
+/* Static text for a status ("out of memory", ...). */
+LUZ_API const char *luz_status_string(luz_status status);
+
+typedef enum luz_severity {
+    LUZ_SEVERITY_NOTE,
+    LUZ_SEVERITY_WARNING,
+    LUZ_SEVERITY_ERROR,
+    LUZ_SEVERITY_COUNT
+} luz_severity;
+
+typedef struct luz_diagnostic {
+    luz_severity severity;
+    const char *file;    /* NULL when the message has no position */
+    int line;            /* 1-based; 0 when unknown */
+    int column;          /* 1-based; 0 when unknown */
+    const char *message; /* the text alone, e.g. "'media' is not supported by luz" */
+    const char *text;    /* the printable form, e.g. "a.pov:3:5: error: ..." */
+} luz_diagnostic;
+
+/* ------------------------------------------------------------------------ */
+/* Plain data                                                               */
+
+typedef struct luz_vec3 {
+    double x, y, z;
+} luz_vec3;
+
+typedef struct luz_color {
+    double r, g, b;
+} luz_color;
+
+/* ------------------------------------------------------------------------ */
+/* Scenes                                                                   */
+
+typedef struct luz_scene luz_scene;
+
+/* A new, empty scene with POV-Ray's default camera and globals; NULL on out of memory. */
+LUZ_API luz_scene *luz_scene_create(void);
+LUZ_API void luz_scene_destroy(luz_scene *scene);
+
+/*
+ * The message of the last failing call on this scene ("" if none).  For a
+ * parse failure it is the first error, "file:line:col: error: ...".
+ * Valid until the next call on the scene.
+ */
+LUZ_API const char *luz_scene_last_error(const luz_scene *scene);
+
+/* Number of diagnostics (errors, warnings, #debug output) kept on the scene. */
+LUZ_API size_t luz_scene_diagnostic_count(const luz_scene *scene);
+/* Diagnostic i (0-based); its strings live as long as the scene. */
+LUZ_API luz_status luz_scene_diagnostic(const luz_scene *scene, size_t i, luz_diagnostic *out);
+
+/* Options for loading .pov scene text.  Zero-initialise or call luz_parse_options_init. */
+typedef struct luz_parse_options {
+    const char *const *include_dirs; /* searched after the scene's folder, in order */
+    size_t include_dir_count;
+    int no_system_includes;          /* 1: do not search POV-Ray's installed include folder */
+} luz_parse_options;
+
+LUZ_API void luz_parse_options_init(luz_parse_options *opt);
+
+/*
+ * Parse a POV-Ray scene file into the scene (which must be empty and not
+ * committed).  On LUZ_ERR_PARSE the diagnostics hold every error and the
+ * scene is left empty and valid.  opt may be NULL.
+ */
+LUZ_API luz_status luz_scene_load_pov_file(luz_scene *scene, const char *path,
+                                           const luz_parse_options *opt);
+/* The same from text in memory; name is used in messages (e.g. "<string>"). */
+LUZ_API luz_status luz_scene_load_pov_string(luz_scene *scene, const char *text,
+                                             const char *name, const luz_parse_options *opt);
+/* luz's built-in default scene (mirror and glass spheres over a checker floor). */
+LUZ_API luz_status luz_scene_load_default(luz_scene *scene);
+/* The text of the built-in default scene, in the scene language. */
+LUZ_API const char *luz_default_scene_text(void);
+
+/* ---- building a scene by calls ---- */
+
+/* Camera, as POV-Ray's camera block (perspective). */
+typedef struct luz_camera_desc {
+    luz_vec3 location;  /* default 0,0,0 */
+    luz_vec3 direction; /* default 0,0,1 */
+    luz_vec3 right;     /* default 1.33,0,0 */
+    luz_vec3 up;        /* default 0,1,0 */
+    luz_vec3 sky;       /* default 0,1,0 */
+    luz_vec3 look_at;   /* used when has_look_at */
+    int has_look_at;
+    double angle_deg;   /* horizontal field of view; 0 = keep the direction length */
+} luz_camera_desc;
+
+LUZ_API void luz_camera_desc_init(luz_camera_desc *desc);
+LUZ_API luz_status luz_scene_set_camera(luz_scene *scene, const luz_camera_desc *desc);
+
+/* Global settings. */
+typedef struct luz_globals_desc {
+    int max_trace_level;     /* default 5 */
+    double adc_bailout;      /* default 1/255 */
+    luz_color ambient_light; /* default 1,1,1 */
+    luz_color background;    /* default black */
+} luz_globals_desc;
+
+LUZ_API void luz_globals_desc_init(luz_globals_desc *desc);
+LUZ_API luz_status luz_scene_set_globals(luz_scene *scene, const luz_globals_desc *desc);
+
+/* A material: POV-Ray's pigment (solid or checker), finish and interior. */
+typedef struct luz_material_desc {
+    luz_color color;          /* default black, as POV-Ray's default pigment */
+    double filter, transmit;  /* default 0 */
+    int checker;              /* 1: checker of color and color2 */
+    luz_color color2;
+    double checker_scale;     /* default 1 */
+    double ambient;           /* default 0.1 */
+    double emission;          /* default 0 */
+    double diffuse;           /* default 0.6 */
+    double brilliance;        /* default 1 */
+    double phong, phong_size; /* default 0, 40 */
+    double specular, roughness; /* default 0, 0.05 */
+    double metallic;          /* default 0 */
+    luz_color reflection;     /* default 0 (plain reflection, min = max) */
+    int reflection_fresnel;   /* default 0 */
+    int conserve_energy;      /* default 0 */
+    double ior;               /* default 1 */
+} luz_material_desc;
+
+LUZ_API void luz_material_desc_init(luz_material_desc *desc);
+/* Adds a material; *id receives its id (valid for the scene's life). */
+LUZ_API luz_status luz_scene_add_material(luz_scene *scene, const luz_material_desc *desc,
+                                          int *id);
+
+/* Shapes: each returns its object id in *id (may be NULL). */
+LUZ_API luz_status luz_scene_add_sphere(luz_scene *scene, luz_vec3 centre, double radius,
+                                        int material, int *id);
+/* The plane normal.P = d (normal need not be unit; d is not divided by its length). */
+LUZ_API luz_status luz_scene_add_plane(luz_scene *scene, luz_vec3 normal, double d,
+                                       int material, int *id);
+LUZ_API luz_status luz_scene_add_box(luz_scene *scene, luz_vec3 corner1, luz_vec3 corner2,
+                                     int material, int *id);
+LUZ_API luz_status luz_scene_add_triangle(luz_scene *scene, luz_vec3 p1, luz_vec3 p2,
+                                          luz_vec3 p3, int material, int *id);
+/*
+ * A triangle mesh: vertices (3 floats each), triangles (3 indices each) and
+ * optionally unit normals per vertex (normals == NULL: flat faces).
+ */
+LUZ_API luz_status luz_scene_add_mesh(luz_scene *scene, const float *vertices,
+                                      size_t vertex_count, const uint32_t *indices,
+                                      size_t triangle_count, const float *normals, int material,
+                                      int *id);
+
+/*
+ * An affine transform in POV-Ray's form: p' = p * M, M given by its 12
+ * values as in the `matrix` keyword (rows m00 m01 m02, m10.., m20.., and the
+ * translation m30 m31 m32).
+ */
+typedef struct luz_transform {
+    double m[12];
+} luz_transform;
+
+LUZ_API luz_transform luz_transform_identity(void);
+LUZ_API luz_transform luz_transform_translate(luz_vec3 t);
+LUZ_API luz_transform luz_transform_scale(luz_vec3 s);
+/* Degrees, about x then y then z, as POV-Ray's rotate. */
+LUZ_API luz_transform luz_transform_rotate(luz_vec3 degrees);
+/* a, then b. */
+LUZ_API luz_transform luz_transform_then(luz_transform a, luz_transform b);
+/* Applies t after whatever the object already has (its material moves with it). */
+LUZ_API luz_status luz_scene_transform_object(luz_scene *scene, int object, luz_transform t);
+
+typedef enum luz_light_kind {
+    LUZ_LIGHT_POINT,
+    LUZ_LIGHT_SPOT,
+    LUZ_LIGHT_PARALLEL,
+    LUZ_LIGHT_KIND_COUNT
+} luz_light_kind;
+
+typedef struct luz_light_desc {
+    luz_light_kind kind;       /* default point */
+    luz_vec3 position;
+    luz_color color;           /* default 1,1,1 */
+    luz_vec3 point_at;         /* spot and parallel; default 0,0,1 */
+    double radius_deg;         /* spot: default 30 */
+    double falloff_deg;        /* spot: default 45 */
+    double tightness;          /* spot: default 0 */
+    double fade_distance;      /* default 0: no fade */
+    double fade_power;         /* default 0 */
+    int shadowless;
+    luz_vec3 area_axis1, area_axis2; /* area light when area_n1*area_n2 > 1 */
+    int area_n1, area_n2;
+    int adaptive;              /* default 100 */
+    int circular, orient;
+} luz_light_desc;
+
+LUZ_API void luz_light_desc_init(luz_light_desc *desc);
+LUZ_API luz_status luz_scene_add_light(luz_scene *scene, const luz_light_desc *desc, int *id);
+
+/*
+ * Validates the scene and builds what rendering needs.  After it the scene
+ * is read-only.  Committing twice is allowed and does nothing.
+ */
+LUZ_API luz_status luz_scene_commit(luz_scene *scene);
+
+/* ------------------------------------------------------------------------ */
+/* Images                                                                   */
+
+typedef struct luz_image luz_image;
+
+/* A width x height linear float RGB image, black; NULL on out of memory or bad size. */
+LUZ_API luz_image *luz_image_create(int width, int height);
+LUZ_API void luz_image_destroy(luz_image *image);
+LUZ_API int luz_image_width(const luz_image *image);
+LUZ_API int luz_image_height(const luz_image *image);
+/* Row-major, top row first, 3 floats a pixel (linear, not clamped). */
+LUZ_API float *luz_image_pixels(luz_image *image);
+LUZ_API const char *luz_image_last_error(const luz_image *image);
+
+typedef struct luz_write_options {
+    int bits;   /* 8 (default) or 16; PNG and PPM only */
+    int linear; /* 1: write linear values (POV-Ray's File_Gamma=1.0); 0: sRGB */
+} luz_write_options;
+
+LUZ_API void luz_write_options_init(luz_write_options *opt);
+/*
+ * Writes the image; the format comes from the extension (.png, .ppm, .pfm).
+ * The file is written under a temporary name beside the target and renamed,
+ * so a failure never leaves a half-written file.  opt may be NULL.
+ * Returns LUZ_ERR_UNSUPPORTED for an unknown extension or .exr in a build
+ * without OpenEXR, LUZ_ERR_INVALID_ARG for bits with .pfm.
+ */
+LUZ_API luz_status luz_image_write(luz_image *image, const char *path,
+                                   const luz_write_options *opt);
+
+/* ------------------------------------------------------------------------ */
+/* Rendering                                                                */
+
+/*
+ * Progress callback: called on the calling thread of luz_render as rows
+ * complete.  Return non-zero to cancel (luz_render then returns
+ * LUZ_ERR_CANCELLED soon after).
+ */
+typedef int (*luz_progress_fn)(void *user, int rows_done, int rows_total);
+
+typedef struct luz_render_options {
+    int width, height;   /* default 640 x 480 */
+    int threads;         /* 0 = all cores, 1 = the calling thread only */
+    int antialias;       /* 0 off (default); 1: POV-Ray's method 1 (adaptive) */
+    double aa_threshold; /* default 0.3 */
+    int aa_depth;        /* +R, default 3 */
+    int jitter;          /* default 1 when AA is on; luz's own reproducible jitter */
+    luz_progress_fn progress;
+    void *progress_user;
+} luz_render_options;
+
+LUZ_API void luz_render_options_init(luz_render_options *opt);
+
+/*
+ * Renders the committed scene into image, which is resized to the options'
+ * size.  The result is bit-identical for any thread count.
+ */
+LUZ_API luz_status luz_render(luz_scene *scene, const luz_render_options *opt,
+                              luz_image *image);
+
+/* ---- single rays ---- */
+
+typedef struct luz_hit {
+    int hit;         /* 0: the ray hit nothing */
+    double t;        /* distance along the (normalised) direction */
+    int object;      /* object id */
+    luz_vec3 point;  /* world-space hit point */
+    luz_vec3 normal; /* unit shading normal, facing the ray */
+} luz_hit;
+
+/* Nearest hit of the ray (direction normalised by luz) beyond POV-Ray's 1e-4. */
+LUZ_API luz_status luz_scene_intersect(luz_scene *scene, luz_vec3 origin,
+                                       luz_vec3 direction, luz_hit *hit);
+/* The colour a primary ray along origin + t*direction returns. */
+LUZ_API luz_status luz_scene_trace(luz_scene *scene, luz_vec3 origin, luz_vec3 direction,
+                                   luz_color *color);
+
+/*
+ * Explains pixel (x, y) (0-based from the top-left) of a width x height
+ * render: writes the binary ray tree, one node a line, through write().
+ */
+typedef void (*luz_text_fn)(void *user, const char *text);
+LUZ_API luz_status luz_scene_explain_pixel(luz_scene *scene, const luz_render_options *opt,
+                                           int x, int y, luz_text_fn write, void *user);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

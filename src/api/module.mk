@@ -1,0 +1,1 @@
+LIB_SRC += src/api/luz.c src/api/default_scene.c

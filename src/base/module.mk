@@ -1,0 +1,1 @@
+LIB_SRC += src/base/diag.c

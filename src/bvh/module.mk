@@ -1,0 +1,1 @@
+LIB_SRC += src/bvh/bvh.c

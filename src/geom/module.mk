@@ -1,0 +1,1 @@
+LIB_SRC += src/geom/geom.c

@@ -1,0 +1,1 @@
+LIB_SRC += src/image/write.c
