@@ -39,6 +39,15 @@ lz_image_format lz_image_format_of(const char *path);
 luz_status lz_image_write(const float *rgb, int w, int h, const char *path, int bits,
                           int linear, char *err, size_t errsize);
 
+/*
+ * Like lz_image_write, but from channel codes already quantised to bits
+ * (w*h*3 values, 0..255 or 0..65535, top row first); PNG and PPM only.
+ * linear selects the PNG's gAMA/sRGB chunks.  Used by tools/imgdiff for
+ * heat maps and conversions.
+ */
+luz_status lz_image_write_codes(const uint16_t *codes, int w, int h, const char *path,
+                                int bits, int linear, char *err, size_t errsize);
+
 /* One channel value encoded for a file: section 10's formula. */
 unsigned lz_encode_channel(double v, int bits, int linear);
 

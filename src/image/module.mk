@@ -1,1 +1,3 @@
-LIB_SRC += src/image/write.c
+LIB_SRC += src/image/write.c src/image/checksum.c src/image/deflate.c src/image/inflate.c \
+	src/image/png.c src/image/pnm.c
+TEST_SRC += tests/unit/test_image.c
