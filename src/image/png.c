@@ -280,6 +280,14 @@ luz_status lz_png_decode(const unsigned char *data, size_t len, float **rgb, int
     bpp = channels * (size_t)depth / 8;
     rowbytes = (size_t)width * bpp;
     rawlen = (rowbytes + 1) * height;
+    /* Deflate expands at most 1032:1 (a 258-byte match coded in 2 bits), so
+     * an IHDR promising more than that from the IDAT data is corrupt (or
+     * hostile): refuse it before allocating for it. */
+    if (rawlen / 1032 > idat_len + 64) {
+        snprintf(err, errsize, "corrupt PNG: %lu bytes of image data cannot hold a %lux%lu image",
+                 (unsigned long)idat_len, (unsigned long)width, (unsigned long)height);
+        goto fail;
+    }
     raw = malloc(rawlen);
     pix = malloc(sizeof *pix * (size_t)width * height * 3);
     if (!raw || !pix) {

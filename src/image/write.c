@@ -97,7 +97,6 @@ unsigned lz_encode_channel(double v, int bits, int linear)
 static luz_status write_atomic(const char *path, const unsigned char *buf, size_t len,
                                char *err, size_t errsize)
 {
-    static unsigned long counter;
     const char *slash = strrchr(path, '/');
     size_t dirlen = slash ? (size_t)(slash - path) + 1 : 0;
     const char *base = path + dirlen;
@@ -111,9 +110,13 @@ static luz_status write_atomic(const char *path, const unsigned char *buf, size_
         return LUZ_ERR_NOMEM;
     }
     for (tries = 0; tries < 100; tries++) {
-        unsigned long r = (unsigned long)getpid() * 2654435761u ^
-                          (unsigned long)time(NULL) * 40503u ^ (counter++ * 977u) ^
-                          (unsigned long)tries * 7919u;
+        /* No shared counter (threads may write concurrently): pid, clock
+         * and attempt number; O_EXCL settles any collision. */
+        struct timespec ts;
+        unsigned long r;
+        clock_gettime(CLOCK_REALTIME, &ts);
+        r = (unsigned long)getpid() * 2654435761u ^ (unsigned long)ts.tv_nsec * 40503u ^
+            (unsigned long)ts.tv_sec ^ (unsigned long)tries * 7919u;
         snprintf(tmp, tlen, "%.*s.%s.%06lx", (int)dirlen, path, base, r & 0xffffffu);
         fd = open(tmp, O_WRONLY | O_CREAT | O_EXCL, 0666);
         if (fd >= 0 || errno != EEXIST)
