@@ -6,8 +6,9 @@
  *   imgdiff [options] A B       metrics, one summary line, exit 0/1/2
  *   imgdiff --convert [--srgb] [--bits N] IN OUT
  *
- * A and B may be PNG (8/16-bit), binary PPM (8/16-bit, '#' comments) or
- * PFM, in any combination; 8-bit values count as code x 257.  The cross-check
+ * A and B may be PNG (8/16-bit), binary PPM (8/16-bit, '#' comments), PFM
+ * or (built with OpenEXR) EXR, in any combination; floats are clipped to
+ * [0,1] before the comparison; 8-bit values count as code x 257.  The cross-check
  * scripts call these exact options, so they are kept stable.
  */
 #include "image/diff.h"
@@ -38,8 +39,9 @@ static void usage(FILE *f)
             "  --allow N        up to N pixels may exceed --max-abs (default 0)\n"
             "  --json           also print the metrics as one JSON object on a second line\n"
             "  --quiet          do not print the summary line (errors and --json still print)\n"
-            "  --convert IN OUT convert IN to OUT's format (.png, .ppm, .pfm); values are\n"
-            "                   copied as stored, 8-bit unless --bits 16\n"
+            "  --convert IN OUT convert IN to OUT's format (.png, .ppm, .pfm, .exr when\n"
+            "                   built with OpenEXR); values are copied as stored, 8-bit\n"
+            "                   unless --bits 16 (PFM/EXR: floats as stored)\n"
             "  --srgb           with --convert: treat IN as linear and encode it with the\n"
             "                   sRGB curve (linear 16-bit renders -> viewable 8-bit PNG)\n"
             "exit status: 0 within thresholds, 1 over them, 2 on error\n");
@@ -122,7 +124,8 @@ static int convert(const char *in, const char *out, int srgb, int bits)
         fprintf(stderr, "imgdiff: %s\n", err);
         return 2;
     }
-    if (lz_image_format_of(out) == LZ_FORMAT_PFM) {
+    if (lz_image_format_of(out) == LZ_FORMAT_PFM || lz_image_format_of(out) == LZ_FORMAT_EXR) {
+        /* Float formats: values as stored, linear, unclamped (EXR: half). */
         st = lz_image_write(rgb, w, h, out, 0, 1, err, sizeof err);
     } else {
         size_t n = (size_t)w * (size_t)h * 3, i;

@@ -75,6 +75,11 @@ luz_status lz_ppm_decode(const unsigned char *data, size_t len, float **rgb, int
 luz_status lz_pfm_decode(const unsigned char *data, size_t len, float **rgb, int *w, int *h,
                          char *err, size_t errsize);
 
+/* Writes buf to a temporary file beside path, then renames it over path;
+ * on failure nothing is left behind (see write.c). */
+luz_status lz_write_file_atomic(const char *path, const unsigned char *buf, size_t len,
+                                char *err, size_t errsize);
+
 /* The largest width or height luz reads or writes (keeps w*h*3*8 in size_t
  * on 32-bit machines too, and a hostile header from allocating terabytes). */
 #define LZ_IMAGE_MAX_DIM 65535

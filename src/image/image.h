@@ -60,4 +60,53 @@ unsigned lz_encode_channel(double v, int bits, int linear);
 luz_status lz_image_read(const char *path, float **rgb, int *w, int *h, int *maxval, char *err,
                          size_t errsize);
 
+/* ---- OpenEXR (issue 6), through OpenEXRCore in src/image/exr.c --------- */
+
+typedef enum lz_exr_compression {
+    LZ_EXR_ZIP = 0, /* the default: lossless, 16 scanlines a chunk */
+    LZ_EXR_PIZ,
+    LZ_EXR_NONE
+} lz_exr_compression;
+
+/* An extra layer: channels named "<name>.<channel name>". */
+typedef struct lz_exr_layer {
+    const char *name;                  /* e.g. "depth", "normal" */
+    int channels;                      /* 1..4 */
+    const char *const *channel_names;  /* NULL: "Y" for 1, else R G B A */
+    const float *data;                 /* w*h*channels, row-major from the top */
+} lz_exr_layer;
+
+typedef struct lz_exr_options {
+    int full_float;                 /* 0: half floats (default), 1: 32-bit floats */
+    lz_exr_compression compression;
+    const lz_exr_layer *layers;     /* extra layers, or NULL */
+    int nlayers;
+    const char *const *attr_names;  /* string header attributes, or NULL */
+    const char *const *attr_values;
+    int nattrs;
+    const float *world_to_camera;   /* 16 floats, row-major, or NULL */
+} lz_exr_options;
+
+void lz_exr_options_init(lz_exr_options *opt);
+
+/* 1 if this build writes and reads EXR (LUZ_HAVE_OPENEXR), else 0. */
+int lz_image_have_exr(void);
+
+/*
+ * Writes rgb (linear, unclamped) and any extra layers to an OpenEXR file,
+ * atomically like lz_image_write.  lz_image_write sends .exr here with the
+ * defaults (bits 0 or 16: half, 32: float, 8: invalid).  Without OpenEXR
+ * returns LUZ_ERR_UNSUPPORTED naming the Debian package.
+ */
+luz_status lz_image_write_exr(const float *rgb, int w, int h, const char *path,
+                              const lz_exr_options *opt, char *err, size_t errsize);
+
+/*
+ * Reads the named channels (e.g. {"R","G","B"} or {"depth.Z"}) of the first
+ * part of an EXR file held in memory, as w*h*n floats from the top row.
+ * A channel the file lacks is an error.  lz_image_read uses it for EXR.
+ */
+luz_status lz_exr_decode(const unsigned char *data, size_t len, const char *const *names,
+                         int n, float **out, int *w, int *h, char *err, size_t errsize);
+
 #endif

@@ -94,8 +94,8 @@ unsigned lz_encode_channel(double v, int bits, int linear)
 /* Writes buf to a fresh temporary file beside path and renames it over
  * path.  The temporary name is made unique with O_EXCL, which (unlike
  * mkstemp's fixed mode 0600) lets the process umask apply to the result. */
-static luz_status write_atomic(const char *path, const unsigned char *buf, size_t len,
-                               char *err, size_t errsize)
+luz_status lz_write_file_atomic(const char *path, const unsigned char *buf, size_t len,
+                                char *err, size_t errsize)
 {
     const char *slash = strrchr(path, '/');
     size_t dirlen = slash ? (size_t)(slash - path) + 1 : 0;
@@ -183,12 +183,18 @@ static lz_image_format check_format(const char *path, int bits, luz_status *st, 
     *st = LUZ_OK;
     if (f == LZ_FORMAT_UNKNOWN) {
         set_err(err, errsize, "%s: unknown image format; the extension must be %s", path,
-                ".png, .ppm or .pfm");
+                lz_image_have_exr() ? ".png, .ppm, .pfm or .exr" : ".png, .ppm or .pfm");
         *st = LUZ_ERR_UNSUPPORTED;
-    } else if (f == LZ_FORMAT_EXR) {
+    } else if (f == LZ_FORMAT_EXR && !lz_image_have_exr()) {
         set_err(err, errsize, "%s: %s", path,
                 "EXR output needs luz built with OpenEXR (Debian package libopenexr-dev)");
         *st = LUZ_ERR_UNSUPPORTED;
+    } else if (f == LZ_FORMAT_EXR) {
+        if (bits != 0 && bits != 16 && bits != 32) {
+            set_err(err, errsize, "%s: %s", path,
+                    "EXR holds 16-bit (half) or 32-bit floats; bit depth must be 16 or 32");
+            *st = LUZ_ERR_INVALID_ARG;
+        }
     } else if (f == LZ_FORMAT_PFM && bits != 0 && bits != 32) {
         set_err(err, errsize, "%s: %s", path,
                 "PFM is always 32-bit float; a bit depth does not apply to it");
@@ -209,7 +215,7 @@ static luz_status finish(lz_bytes *file, int enc_rc, const char *path, char *err
         set_err(err, errsize, "%s: %s", path, "out of memory while encoding the image");
         return LUZ_ERR_NOMEM;
     }
-    st = write_atomic(path, file->data, file->len, err, errsize);
+    st = lz_write_file_atomic(path, file->data, file->len, err, errsize);
     lz_bytes_free(file);
     return st;
 }
@@ -229,8 +235,8 @@ luz_status lz_image_write_codes(const uint16_t *codes, int w, int h, const char 
     f = check_format(path, bits, &st, err, errsize);
     if (st != LUZ_OK)
         return st;
-    if (f == LZ_FORMAT_PFM) {
-        set_err(err, errsize, "%s: %s", path, "PFM holds floats, not integer codes");
+    if (f == LZ_FORMAT_PFM || f == LZ_FORMAT_EXR) {
+        set_err(err, errsize, "%s: %s", path, "PFM and EXR hold floats, not integer codes");
         return LUZ_ERR_INVALID_ARG;
     }
     if ((st = check_size(w, h, path, err, errsize)) != LUZ_OK)
@@ -262,6 +268,12 @@ luz_status lz_image_write(const float *rgb, int w, int h, const char *path, int 
         return st;
     if (f == LZ_FORMAT_PFM)
         return finish(&file, lz_pfm_encode(rgb, w, h, &file), path, err, errsize);
+    if (f == LZ_FORMAT_EXR) {
+        lz_exr_options eo;
+        lz_exr_options_init(&eo);
+        eo.full_float = bits == 32;
+        return lz_image_write_exr(rgb, w, h, path, &eo, err, errsize);
+    }
 
     n = (size_t)w * (size_t)h * 3;
     codes = malloc(sizeof *codes * n);
@@ -337,10 +349,33 @@ luz_status lz_image_read(const char *path, float **rgb, int *w, int *h, int *max
         st = lz_ppm_decode(data, len, rgb, w, h, &mv, msg, sizeof msg);
     else if (len >= 2 && data[0] == 'P' && (data[1] == 'F' || data[1] == 'f'))
         st = lz_pfm_decode(data, len, rgb, w, h, msg, sizeof msg);
-    else {
+    else if (len >= 4 && data[0] == 0x76 && data[1] == 0x2f && data[2] == 0x31 &&
+             data[3] == 0x01) {
+        static const char *const rgbn[3] = {"R", "G", "B"};
+        static const char *const yn[1] = {"Y"};
+        st = lz_exr_decode(data, len, rgbn, 3, rgb, w, h, msg, sizeof msg);
+        if (st == LUZ_ERR_IO && strstr(msg, "no channel")) {
+            /* A luminance-only file: grey, replicated to RGB. */
+            float *grey = NULL;
+            char msg2[256];
+            if (lz_exr_decode(data, len, yn, 1, &grey, w, h, msg2, sizeof msg2) == LUZ_OK) {
+                size_t n = (size_t)*w * (size_t)*h, i;
+                *rgb = malloc(sizeof **rgb * n * 3);
+                if (*rgb) {
+                    for (i = 0; i < n; i++)
+                        (*rgb)[3 * i] = (*rgb)[3 * i + 1] = (*rgb)[3 * i + 2] = grey[i];
+                    st = LUZ_OK;
+                } else {
+                    st = LUZ_ERR_NOMEM;
+                    snprintf(msg, sizeof msg, "out of memory");
+                }
+                free(grey);
+            }
+        }
+    } else {
         st = LUZ_ERR_UNSUPPORTED;
-        snprintf(msg, sizeof msg, "unrecognised image format (PNG, binary PPM P6 or PFM "
-                                  "expected)");
+        snprintf(msg, sizeof msg, "unrecognised image format (PNG, binary PPM P6, PFM or "
+                                  "OpenEXR expected)");
     }
     free(data);
     if (st != LUZ_OK) {

@@ -69,14 +69,21 @@ static void rm_tree(const char *path)
 {
     DIR *d = opendir(path);
     struct dirent *e;
-    char sub[256];
     if (d) {
         while ((e = readdir(d)) != NULL) {
+            size_t n = strlen(path) + strlen(e->d_name) + 2;
+            char *sub;
             if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, ".."))
                 continue;
-            snprintf(sub, sizeof sub, "%s/%s", path, e->d_name);
+            sub = malloc(n);
+            if (!sub)
+                break;
+            memcpy(sub, path, strlen(path));
+            sub[strlen(path)] = '/';
+            memcpy(sub + strlen(path) + 1, e->d_name, strlen(e->d_name) + 1);
             chmod(sub, 0755);
             rm_tree(sub);
+            free(sub);
         }
         closedir(d);
         rmdir(path);
@@ -408,10 +415,13 @@ TEST(image_write_argument_errors)
     char err[256];
 
     err[0] = 0;
-    CHECK_EQ(lz_image_write(px, 1, 1, tmp_path("a.exr"), 8, 0, err, sizeof err),
-             LUZ_ERR_UNSUPPORTED);
-    CHECK_CONTAINS(err, "EXR output needs luz built with OpenEXR (Debian package libopenexr-dev)");
-    CHECK_CONTAINS(err, "a.exr");
+    if (!lz_image_have_exr()) {
+        CHECK_EQ(lz_image_write(px, 1, 1, tmp_path("a.exr"), 16, 0, err, sizeof err),
+                 LUZ_ERR_UNSUPPORTED);
+        CHECK_CONTAINS(err,
+                       "EXR output needs luz built with OpenEXR (Debian package libopenexr-dev)");
+        CHECK_CONTAINS(err, "a.exr");
+    }
     CHECK_EQ(lz_image_write(px, 1, 1, tmp_path("a.bmp"), 8, 0, err, sizeof err),
              LUZ_ERR_UNSUPPORTED);
     CHECK_CONTAINS(err, ".png");
@@ -993,4 +1003,98 @@ TEST(image_diff_heat_colours)
     CHECK(c1[0] != c2[0] || c1[1] != c2[1] || c1[2] != c2[2]);
     CHECK(abs((int)c1[0] - (int)c257[0]) + abs((int)c1[2] - (int)c257[2]) > 200);
     CHECK(cmax[0] == 255 && cmax[1] == 255 && cmax[2] == 255);
+}
+
+/* ---- OpenEXR (issue 6) ---------------------------------------------------- */
+
+TEST(image_exr_write_read)
+{
+    /* HDR values (above 1, negative, tiny) survive unclamped; half floats
+     * keep 11 significant bits (relative error <= 2^-11), 32-bit floats are
+     * exact.  An extra layer reads back under its "<layer>.<chan>" name. */
+    int w = 7, h = 37, x, y, rw, rh, mv, c, comp;
+    size_t n = (size_t)w * h * 3, i, len;
+    float *img = malloc(sizeof *img * n), *depth = malloc(sizeof *depth * (size_t)w * h);
+    float *r = NULL;
+    char err[256];
+    unsigned char *d;
+    static const char *const an[1] = {"software"}, *const av[1] = {"luz test"};
+    static const char *const dn[1] = {"depth.Y"};
+    lz_exr_options o;
+    lz_exr_layer L;
+
+    for (y = 0; y < h; y++)
+        for (x = 0; x < w; x++) {
+            float *q = img + 3 * (y * w + x);
+            q[0] = (float)(x * 3.25);      /* up to 19.5 */
+            q[1] = (float)(-0.125 * y);    /* negative */
+            q[2] = (float)((x + 1) * 1e-3); /* small */
+            depth[y * w + x] = (float)(100 + y * w + x);
+        }
+    if (!lz_image_have_exr()) {
+        CHECK_EQ(lz_image_write(img, w, h, tmp_path("x.exr"), 0, 1, err, sizeof err),
+                 LUZ_ERR_UNSUPPORTED);
+        CHECK_CONTAINS(err, "libopenexr-dev");
+        free(img);
+        free(depth);
+        cleanup();
+        return;
+    }
+    /* The plain path: half floats, zip. bits 8 is refused. */
+    CHECK_EQ(lz_image_write(img, w, h, tmp_path("x.exr"), 8, 1, err, sizeof err),
+             LUZ_ERR_INVALID_ARG);
+    CHECK_EQ(lz_image_write(img, w, h, tmp_path("x.exr"), 0, 1, err, sizeof err), LUZ_OK);
+    CHECK_EQ(lz_image_read(tmp_path("x.exr"), &r, &rw, &rh, &mv, err, sizeof err), LUZ_OK);
+    CHECK_EQ(rw, w);
+    CHECK_EQ(rh, h);
+    CHECK_EQ(mv, 0);
+    if (r)
+        for (i = 0; i < n; i++)
+            CHECK_NEAR(r[i], img[i], fabs(img[i]) / 2048.0 + 1e-7);
+    free(r);
+    r = NULL;
+
+    for (comp = 0; comp < 3; comp++) {
+        lz_exr_options_init(&o);
+        o.full_float = 1;
+        o.compression = (lz_exr_compression)comp;
+        L.name = "depth";
+        L.channels = 1;
+        L.channel_names = NULL;
+        L.data = depth;
+        o.layers = &L;
+        o.nlayers = 1;
+        o.attr_names = an;
+        o.attr_values = av;
+        o.nattrs = 1;
+        CHECK_EQ(lz_image_write_exr(img, w, h, tmp_path("f.exr"), &o, err, sizeof err), LUZ_OK);
+        CHECK_EQ(lz_image_read(tmp_path("f.exr"), &r, &rw, &rh, &mv, err, sizeof err), LUZ_OK);
+        if (r)
+            for (i = 0; i < n; i++)
+                CHECK_NEAR(r[i], img[i], 0);
+        free(r);
+        r = NULL;
+        d = slurp(tmp_path("f.exr"), &len);
+        CHECK(d != NULL);
+        if (d) {
+            CHECK_EQ(lz_exr_decode(d, len, dn, 1, &r, &rw, &rh, err, sizeof err), LUZ_OK);
+            if (r)
+                for (c = 0; c < w * h; c++)
+                    CHECK_NEAR(r[c], 100 + c, 0);
+            free(r);
+            r = NULL;
+            /* Every truncation fails cleanly. */
+            for (i = 0; i < len; i += 7) {
+                CHECK(lz_exr_decode(d, i, dn, 1, &r, &rw, &rh, err, sizeof err) != LUZ_OK);
+                CHECK(r == NULL);
+            }
+            CHECK(lz_exr_decode(d, len, an, 1, &r, &rw, &rh, err, sizeof err) != LUZ_OK);
+            CHECK_CONTAINS(err, "no channel 'software'");
+            free(d);
+        }
+    }
+    CHECK_EQ(count_hidden(), 0);
+    free(img);
+    free(depth);
+    cleanup();
 }
