@@ -31,7 +31,9 @@ lz_image_format lz_image_format_of(const char *path);
 
 /*
  * Writes rgb (w x h) to path in the format of its extension.  bits: 8 or 16
- * (PNG/PPM; must be 0 or 32 for PFM).  linear: 1 for linear values, 0 for
+ * (PNG/PPM; must be 0 or 32 for PFM; 0, 16 (half) or 32 (float) for EXR);
+ * 0 always means the format's default (8 for PNG/PPM, so an API default of
+ * 0 suits every format).  linear: 1 for linear values, 0 for
  * sRGB (PNG/PPM only; PFM is always linear).  On failure writes a message to
  * err (if not NULL) and returns LUZ_ERR_IO, LUZ_ERR_INVALID_ARG,
  * LUZ_ERR_UNSUPPORTED or LUZ_ERR_NOMEM.

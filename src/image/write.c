@@ -199,7 +199,7 @@ static lz_image_format check_format(const char *path, int bits, luz_status *st, 
         set_err(err, errsize, "%s: %s", path,
                 "PFM is always 32-bit float; a bit depth does not apply to it");
         *st = LUZ_ERR_INVALID_ARG;
-    } else if (f != LZ_FORMAT_PFM && bits != 8 && bits != 16) {
+    } else if (f != LZ_FORMAT_PFM && bits != 0 && bits != 8 && bits != 16) {
         set_err(err, errsize, "%s: %s", path, "bit depth must be 8 or 16");
         *st = LUZ_ERR_INVALID_ARG;
     }
@@ -235,6 +235,8 @@ luz_status lz_image_write_codes(const uint16_t *codes, int w, int h, const char 
     f = check_format(path, bits, &st, err, errsize);
     if (st != LUZ_OK)
         return st;
+    if (bits == 0)
+        bits = 8;
     if (f == LZ_FORMAT_PFM || f == LZ_FORMAT_EXR) {
         set_err(err, errsize, "%s: %s", path, "PFM and EXR hold floats, not integer codes");
         return LUZ_ERR_INVALID_ARG;
@@ -262,6 +264,8 @@ luz_status lz_image_write(const float *rgb, int w, int h, const char *path, int 
         return LUZ_ERR_INVALID_ARG;
     }
     f = check_format(path, bits, &st, err, errsize);
+    if (bits == 0 && (f == LZ_FORMAT_PNG || f == LZ_FORMAT_PPM))
+        bits = 8; /* 0: the format's default */
     if (st != LUZ_OK)
         return st;
     if ((st = check_size(w, h, path, err, errsize)) != LUZ_OK)

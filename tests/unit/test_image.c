@@ -446,6 +446,17 @@ TEST(image_write_argument_errors)
     CHECK(access(tmp_path("a.png"), F_OK) != 0);
     CHECK(access(tmp_path("a.bmp"), F_OK) != 0);
     CHECK(access(tmp_path("a.pfm"), F_OK) != 0);
+    /* bits 0 is every format's default: 8 for PNG (0.5 -> 128) */
+    CHECK_EQ(lz_image_write(px, 1, 1, tmp_path("d.png"), 0, 1, err, sizeof err), LUZ_OK);
+    {
+        float *r = NULL;
+        int w, h, mv;
+        CHECK_EQ(lz_image_read(tmp_path("d.png"), &r, &w, &h, &mv, err, sizeof err), LUZ_OK);
+        CHECK_EQ(mv, 255);
+        if (r)
+            CHECK_NEAR(r[0] * 255.0, 128, 1e-3);
+        free(r);
+    }
     /* bits 0 and 32 are PFM's float default */
     CHECK_EQ(lz_image_write(px, 1, 1, tmp_path("a.pfm"), 0, 1, err, sizeof err), LUZ_OK);
     CHECK_EQ(lz_image_write(px, 1, 1, tmp_path("b.pfm"), 32, 1, err, sizeof err), LUZ_OK);
