@@ -58,6 +58,10 @@ unsigned lz_encode_channel(double v, int bits, int linear);
  * a PFM, or a PNG written by luz or POV-Ray (8/16-bit RGB/RGBA/grey), into
  * linear-as-stored float values in [0,1] (no gamma decoding: values are
  * code/maxval).  *rgb is malloc'd.  *maxval receives 255, 65535 or 0 (PFM).
+ * The format comes from the file's first bytes, not its name.  Built with
+ * OpenEXR it also reads EXR (channels R, G, B, or Y; floats as stored,
+ * *maxval 0).  A PPM's maxval may be any 1..65535 and is returned as is.
+ * maxval may be NULL.
  */
 luz_status lz_image_read(const char *path, float **rgb, int *w, int *h, int *maxval, char *err,
                          size_t errsize);
