@@ -8,7 +8,7 @@
  *
  * A and B may be PNG (8/16-bit), binary PPM (8/16-bit, '#' comments), PFM
  * or (built with OpenEXR) EXR, in any combination; floats are clipped to
- * [0,1] before the comparison; 8-bit values count as code x 257.  The cross-check
+ * [0,1] before the comparison (unless --hdr); 8-bit values count as code x 257.  The cross-check
  * scripts call these exact options, so they are kept stable.
  */
 #include "image/diff.h"
@@ -39,6 +39,9 @@ static void usage(FILE *f)
             "  --allow N        up to N pixels may exceed --max-abs (default 0)\n"
             "  --json           also print the metrics as one JSON object on a second line\n"
             "  --quiet          do not print the summary line (errors and --json still print)\n"
+            "  --hdr            compare unclamped floats (EXR/PFM): a channel's error is\n"
+            "                   |a-b|/max(1,|a|,|b|) in 1/65535 units (absolute up to 1,\n"
+            "                   relative above); NaN/inf against a number counts 65535\n"
             "  --convert IN OUT convert IN to OUT's format (.png, .ppm, .pfm, .exr when\n"
             "                   built with OpenEXR); values are copied as stored, 8-bit\n"
             "                   unless --bits 16 (PFM/EXR: floats as stored)\n"
@@ -155,9 +158,10 @@ int main(int argc, char **argv)
     const char *pos[2] = {NULL, NULL}, *diff_path = NULL;
     long max_abs = 257, allow = 0, bits = 8;
     double max_over2 = 0.001;
-    int npos = 0, json = 0, quiet = 0, do_convert = 0, srgb = 0, i, pass, aw, ah, bw, bh, am,
-        bm;
-    uint16_t *a, *b;
+    int npos = 0, json = 0, quiet = 0, do_convert = 0, srgb = 0, hdr = 0, i, pass, aw, ah, bw,
+        bh, am, bm;
+    uint16_t *a, *b, *heat = NULL;
+    float *af = NULL, *bf = NULL;
     lz_diff_stats s;
     char psnr[32];
 
@@ -174,6 +178,8 @@ int main(int argc, char **argv)
             do_convert = 1;
         } else if (!strcmp(o, "--srgb")) {
             srgb = 1;
+        } else if (!strcmp(o, "--hdr")) {
+            hdr = 1;
         } else if (!strcmp(o, "--diff") || !strcmp(o, "--max-abs") ||
                    !strcmp(o, "--max-over2") || !strcmp(o, "--allow") ||
                    !strcmp(o, "--bits")) {
@@ -214,12 +220,13 @@ int main(int argc, char **argv)
         return convert(pos[0], pos[1], srgb, (int)bits);
     }
 
-    a = load(pos[0], &aw, &ah, NULL, &am);
+    a = load(pos[0], &aw, &ah, hdr ? &af : NULL, &am);
     if (!a)
         return 2;
-    b = load(pos[1], &bw, &bh, NULL, &bm);
+    b = load(pos[1], &bw, &bh, hdr ? &bf : NULL, &bm);
     if (!b) {
         free(a);
+        free(af);
         return 2;
     }
     if (aw != bw || ah != bh) {
@@ -227,33 +234,43 @@ int main(int argc, char **argv)
                 pos[1], bw, bh);
         free(a);
         free(b);
+        free(af);
+        free(bf);
         return 2;
     }
-    lz_image_diff(a, b, aw, ah, (unsigned)max_abs, &s);
-    pass = s.n_over_max <= (size_t)allow && s.over2 <= max_over2;
-
     if (diff_path) {
-        uint16_t *heat = malloc(sizeof *heat * (size_t)aw * (size_t)ah * 3);
-        char err[512];
-        luz_status st;
+        heat = malloc(sizeof *heat * (size_t)aw * (size_t)ah * 3);
         if (!heat) {
             fprintf(stderr, "imgdiff: out of memory for the heat map\n");
             free(a);
             free(b);
-            return 2;
-        }
-        lz_image_diff_heat(a, b, aw, ah, heat);
-        st = lz_image_write_codes(heat, aw, ah, diff_path, 8, 0, err, sizeof err);
-        free(heat);
-        if (st != LUZ_OK) {
-            fprintf(stderr, "imgdiff: %s\n", err);
-            free(a);
-            free(b);
+            free(af);
+            free(bf);
             return 2;
         }
     }
+    if (hdr) {
+        lz_image_diff_hdr(af, bf, aw, ah, (unsigned)max_abs, &s, heat);
+    } else {
+        lz_image_diff(a, b, aw, ah, (unsigned)max_abs, &s);
+        if (heat)
+            lz_image_diff_heat(a, b, aw, ah, heat);
+    }
     free(a);
     free(b);
+    free(af);
+    free(bf);
+    pass = s.n_over_max <= (size_t)allow && s.over2 <= max_over2;
+
+    if (heat) {
+        char err[512];
+        luz_status st = lz_image_write_codes(heat, aw, ah, diff_path, 8, 0, err, sizeof err);
+        free(heat);
+        if (st != LUZ_OK) {
+            fprintf(stderr, "imgdiff: %s\n", err);
+            return 2;
+        }
+    }
 
     if (isinf(s.psnr))
         snprintf(psnr, sizeof psnr, "inf");
@@ -272,11 +289,11 @@ int main(int argc, char **argv)
         printf(",\"width\":%d,\"height\":%d,\"max\":%u,\"mean\":%.6f,\"rmse\":%.6f,\"psnr\":%s,"
                "\"over1_pct\":%.6f,\"over2_pct\":%.6f,\"over8_pct\":%.6f,"
                "\"n_over1\":%lu,\"n_over2\":%lu,\"n_over8\":%lu,\"n_over_max_abs\":%lu,"
-               "\"max_abs\":%ld,\"max_over2\":%g,\"allow\":%ld,\"pass\":%s}\n",
+               "\"max_abs\":%ld,\"max_over2\":%g,\"allow\":%ld,\"hdr\":%s,\"pass\":%s}\n",
                aw, ah, s.max, s.mean, s.rmse, isinf(s.psnr) ? "null" : psnr, 100 * s.over1,
                100 * s.over2, 100 * s.over8, (unsigned long)s.n_over1,
                (unsigned long)s.n_over2, (unsigned long)s.n_over8,
-               (unsigned long)s.n_over_max, max_abs, max_over2, allow,
+               (unsigned long)s.n_over_max, max_abs, max_over2, allow, hdr ? "true" : "false",
                pass ? "true" : "false");
     }
     return pass ? 0 : 1;

@@ -33,6 +33,16 @@ void lz_image_diff(const uint16_t *a, const uint16_t *b, int w, int h, unsigned 
                    lz_diff_stats *s);
 
 /*
+ * Compares two w x h RGB float images unclamped (for HDR output, issue 6):
+ * each channel's error is |a-b| / max(1, |a|, |b|) in 1/65535 units
+ * (absolute up to 1, relative above), NaN or infinity against a finite
+ * value counting 65535.  heat (w*h*3 8-bit codes, as lz_image_diff_heat)
+ * may be NULL.
+ */
+void lz_image_diff_hdr(const float *a, const float *b, int w, int h, unsigned max_abs,
+                      lz_diff_stats *s, uint16_t *heat);
+
+/*
  * Heat-map colour (8-bit sRGB codes) for an error in 1/65535 units: black
  * for 0, then a ramp blue -> purple -> red -> orange -> yellow -> white by
  * log(err)/log(65535), so an error of 1 is clearly visible (blue) and one of

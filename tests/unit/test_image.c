@@ -1109,3 +1109,27 @@ TEST(image_exr_write_read)
     free(depth);
     cleanup();
 }
+
+TEST(image_diff_hdr_metrics)
+{
+    /* Pixel 0: 0.5 vs 0.5 + 3/65535 (absolute below 1): error 3.
+     * Pixel 1: 10 vs 10.01 -> 0.01 / 10.01 * 65535 = 65.47 -> 65 (relative).
+     * Pixel 2: -4 vs -2 -> 2 / 4 * 65535 = 32767.5 -> 32768; NaN vs NaN -> 0;
+     *          inf vs inf -> 0.
+     * Pixel 3: NaN vs 1 -> 65535. */
+    float a[12] = {0.5f, 0, 0, 10.0f, 0, 0, -4.0f, NAN, INFINITY, NAN, 0, 0};
+    float b[12] = {0, 0, 0, 10.01f, 0, 0, -2.0f, NAN, INFINITY, 1.0f, 0, 0};
+    uint16_t heat[12];
+    lz_diff_stats s;
+
+    b[0] = (float)(0.5 + 3.0 / 65535.0);
+    lz_image_diff_hdr(a, b, 4, 1, 257, &s, heat);
+    CHECK_EQ(s.max, 65535);
+    CHECK_EQ(s.n_over2, 4);
+    CHECK_EQ(s.n_over8, 3);
+    CHECK_EQ(s.n_over_max, 2);
+    CHECK_NEAR(s.mean, (3.0 + 65 + 32768 + 65535) / 12.0, 1.0 / 12.0);
+    CHECK(heat[0] != 0 || heat[1] != 0 || heat[2] != 0);
+    lz_image_diff_hdr(a, a, 4, 1, 0, &s, NULL);
+    CHECK_EQ(s.max, 0);
+}
