@@ -47,6 +47,11 @@ if [ -z "$T" ]; then
     grep -E '^FAIL|^    ' "$log/cli.txt"
     count cli "$log/cli.txt"
 
+    echo "== symbol hygiene (tests/symbols.sh)"
+    sh tests/symbols.sh > "$log/symbols.txt" 2>&1
+    grep -E '^FAIL|^    ' "$log/symbols.txt"
+    count symbols "$log/symbols.txt"
+
     if [ -f tools/crosscheck.sh ]; then
         echo "== cross-check against POV-Ray (tools/crosscheck.sh)"
         sh tools/crosscheck.sh > "$log/crosscheck.txt" 2>&1

@@ -3,7 +3,7 @@
  * test.h - luz's small test framework.
  *
  * A test is written   TEST(name) { CHECK(...); CHECK_NEAR(a, b, tol); }
- * at file scope in any tests/unit/*.c file listed in a module.mk's TEST_SRC;
+ * at file scope in any tests/unit/ file listed in a module.mk's TEST_SRC;
  * tests/harness/registry.sh collects the names into a table at build time.
  * The runner forks one child a test, so a crash fails that test only, and
  * ends with the line "N passed, N failed".
