@@ -48,4 +48,14 @@ void lz_geom_normal(const lz_hit *hit, const lz_ray *r, lz_vec3 *geometric, lz_v
 /* POV-Ray's Inside(p) for the object, `inverse` included. */
 int lz_geom_inside(const lz_object *o, lz_vec3 p);
 
+/*
+ * Reference nearest-hit for a mesh: a plain loop over its triangles with
+ * POV-Ray's mesh triangle test (depth in [1e-6, 1e7] and in (tmin, tmax)),
+ * for a ray in the mesh's own space.  Fills hit->t, prim, u, v (weights of
+ * the triangle's vertices 1 and 2) like lz_mesh_accel_intersect; the tests
+ * of bvh/ and geom/ compare the tree against it.
+ */
+int lz_mesh_intersect_brute(const lz_mesh *m, const lz_ray *r, double tmin, double tmax,
+                            lz_hit *hit);
+
 #endif

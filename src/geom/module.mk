@@ -1,1 +1,3 @@
-LIB_SRC += src/geom/geom.c
+LIB_SRC += src/geom/geom.c src/geom/sphere.c src/geom/plane.c src/geom/box.c \
+           src/geom/cone.c src/geom/disc.c src/geom/triangle.c src/geom/mesh.c
+TEST_SRC += tests/unit/test_geom.c
