@@ -1,1 +1,2 @@
-LIB_SRC += src/bvh/bvh.c
+LIB_SRC += src/bvh/build.c src/bvh/bvh.c src/bvh/mesh_accel.c
+TEST_SRC += tests/unit/test_bvh.c

@@ -1,0 +1,657 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * mesh_accel.c - the triangle tree of an lz_mesh: a 4-wide BVH with 4-triangle
+ * structure-of-arrays leaves, and its closest-hit and any-hit queries.
+ *
+ * Build: the binned-SAH binary tree of build.c (leaves of at most 4
+ * triangles, SAH cost counting 4-triangle blocks), collapsed into 4-wide
+ * nodes by repeatedly opening the child of largest surface area.  Each leaf
+ * becomes one block holding copies of its triangles' float vertices; a block
+ * with fewer than 4 triangles repeats its first one, which changes nothing.
+ * Node bounds are the triangles' own float coordinates (exact, no rounding).
+ *
+ * Query: the ray is taken to float once; boxes use the slab test of bvh.c
+ * (NaN slabs skipped, far distance widened by 1 + 2 gamma(3) after Ize 2013)
+ * and triangles use the watertight test of Woop, Benthin and Wald (JCGT
+ * 2013): the ray is sheared onto the +z axis, the vertices are transformed
+ * the same way for every triangle that shares them, and the three 2D edge
+ * functions decide inside/outside with exact sign symmetry, so a ray through
+ * a shared edge or vertex of a closed mesh always hits one of its triangles.
+ * Only the accepted triangle is then recomputed in double from the mesh's
+ * own vertices and the caller's double ray, for the t, u, v it reports.
+ * There is no epsilon: the caller's tmin keeps secondary rays off their
+ * surface (geom.h).
+ *
+ * Kernels: the portable C99 kernels are always compiled; with SSE2 (every
+ * x86-64 build, unless LZ_NO_SIMD) the same arithmetic runs 4 lanes at a
+ * time.  Both do the same float operations in the same order, so they give
+ * bit-identical results; contraction to FMA is turned off for that.
+ */
+#include "bvh/bvh.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bvh/build.h"
+#include "bvh/bvh_internal.h"
+
+#if defined(__SSE2__) && !defined(LZ_NO_SIMD)
+#define LZ_BVH_SSE 1
+#include <emmintrin.h>
+#else
+#define LZ_BVH_SSE 0
+#endif
+
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
+#endif
+
+typedef struct node4 {
+    float b[6][4];     /* [2*axis] lower, [2*axis+1] upper bound, one lane per child */
+    int32_t child[4];  /* >= 0: node; < 0: leaf block ~child */
+} node4;
+
+typedef struct tri4 {
+    float v[3][3][4];  /* [vertex][axis][lane] */
+    uint32_t prim[4];
+} tri4;
+
+struct lz_mesh_accel {
+    node4 *nodes;
+    tri4 *blocks;
+    uint32_t nnodes, nblocks, ntris;
+    int depth;
+};
+
+/* Deep enough for any tree build.c makes (depth <= 64 SAH levels + 32 halvings). */
+#define STACK_MAX 512
+
+static int force_portable;
+
+int lz_mesh_accel_has_simd(void) { return LZ_BVH_SSE; }
+void lz_mesh_accel_force_portable(int on) { force_portable = on; }
+
+/* ---- build ---- */
+
+typedef struct collapse_ctx {
+    const lzb_tree *t;
+    const lz_mesh *m;
+    lz_mesh_accel *a;
+    uint32_t *leaf_slot; /* block -> binary leaf slot */
+} collapse_ctx;
+
+static double node_area(const lzb_node *n)
+{
+    double dx = (double)n->hi[0] - n->lo[0], dy = (double)n->hi[1] - n->lo[1],
+           dz = (double)n->hi[2] - n->lo[2];
+    if (!(dx >= 0 && dy >= 0 && dz >= 0))
+        return 0;
+    return dx * dy + dy * dz + dz * dx;
+}
+
+static int32_t collapse(collapse_ctx *c, uint32_t slot, int depth)
+{
+    const lzb_node *nodes = c->t->nodes;
+    uint32_t ch[4];
+    int nc = 0;
+    if (nodes[slot].b & LZB_LEAF) {
+        ch[nc++] = slot; /* a tiny mesh: the root is a leaf */
+    } else {
+        ch[nc++] = nodes[slot].a;
+        ch[nc++] = nodes[slot].b;
+        while (nc < 4) {
+            int best = -1;
+            double ba = -1.0;
+            for (int i = 0; i < nc; i++) {
+                if (nodes[ch[i]].b & LZB_LEAF)
+                    continue;
+                double ar = node_area(&nodes[ch[i]]);
+                if (ar > ba) {
+                    ba = ar;
+                    best = i;
+                }
+            }
+            if (best < 0)
+                break;
+            uint32_t s = ch[best];
+            for (int i = nc; i > best + 1; i--)
+                ch[i] = ch[i - 1];
+            ch[best] = nodes[s].a;
+            ch[best + 1] = nodes[s].b;
+            nc++;
+        }
+    }
+    int32_t me = (int32_t)c->a->nnodes++;
+    if (depth + 1 > c->a->depth)
+        c->a->depth = depth + 1;
+    for (int i = 0; i < 4; i++) {
+        node4 *n = &c->a->nodes[me]; /* the array never moves during the collapse */
+        if (i >= nc) {
+            for (int k = 0; k < 3; k++) {
+                n->b[2 * k][i] = HUGE_VALF;
+                n->b[2 * k + 1][i] = -HUGE_VALF;
+            }
+            n->child[i] = -1;
+            continue;
+        }
+        const lzb_node *bn = &nodes[ch[i]];
+        for (int k = 0; k < 3; k++) {
+            n->b[2 * k][i] = bn->lo[k];
+            n->b[2 * k + 1][i] = bn->hi[k];
+        }
+        if (bn->b & LZB_LEAF) {
+            uint32_t blk = c->a->nblocks++;
+            c->leaf_slot[blk] = ch[i];
+            n->child[i] = ~(int32_t)blk;
+        } else {
+            int32_t sub = collapse(c, ch[i], depth + 1);
+            c->a->nodes[me].child[i] = sub;
+        }
+    }
+    return me;
+}
+
+typedef struct fill_ctx {
+    const lzb_tree *t;
+    const lz_mesh *m;
+    lz_mesh_accel *a;
+    const uint32_t *leaf_slot;
+    lzb_prim *prims;
+    uint32_t chunk;
+} fill_ctx;
+
+#define CHUNK 16384u
+
+static void fill_blocks(void *vctx, uint32_t ci)
+{
+    fill_ctx *f = vctx;
+    uint32_t b0 = ci * CHUNK, b1 = b0 + CHUNK;
+    if (b1 > f->a->nblocks)
+        b1 = f->a->nblocks;
+    for (uint32_t b = b0; b < b1; b++) {
+        const lzb_node *ln = &f->t->nodes[f->leaf_slot[b]];
+        uint32_t cnt = ln->b & ~LZB_LEAF, first = ln->a;
+        tri4 *blk = &f->a->blocks[b];
+        for (uint32_t j = 0; j < 4; j++) {
+            uint32_t tri = f->t->idx[first + (j < cnt ? j : 0)];
+            const uint32_t *ix = &f->m->tris[3 * (size_t)tri];
+            for (int v = 0; v < 3; v++)
+                for (int k = 0; k < 3; k++)
+                    blk->v[v][k][j] = f->m->verts[3 * (size_t)ix[v] + k];
+            blk->prim[j] = tri;
+        }
+    }
+}
+
+static void tri_boxes(void *vctx, uint32_t ci)
+{
+    fill_ctx *f = vctx;
+    const lz_mesh *m = f->m;
+    uint32_t t0 = ci * CHUNK, t1 = t0 + CHUNK;
+    if (t1 > m->ntris)
+        t1 = m->ntris;
+    for (uint32_t t = t0; t < t1; t++) {
+        const uint32_t *ix = &m->tris[3 * (size_t)t];
+        const float *p0 = &m->verts[3 * (size_t)ix[0]], *p1 = &m->verts[3 * (size_t)ix[1]],
+                    *p2 = &m->verts[3 * (size_t)ix[2]];
+        lzb_prim *pr = &f->prims[t];
+        for (int k = 0; k < 3; k++) {
+            float lo = p0[k], hi = p0[k];
+            if (p1[k] < lo) lo = p1[k];
+            if (p1[k] > hi) hi = p1[k];
+            if (p2[k] < lo) lo = p2[k];
+            if (p2[k] > hi) hi = p2[k];
+            pr->lo[k] = lo;
+            pr->hi[k] = hi;
+        }
+    }
+}
+
+static void *alloc16(size_t n)
+{
+    void *p = NULL;
+    if (n == 0)
+        n = 16;
+    if (posix_memalign(&p, 64, n) != 0)
+        return NULL;
+    return p;
+}
+
+lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
+{
+    lz_mesh_accel *a = calloc(1, sizeof *a);
+    if (!a)
+        return NULL;
+    threads = lzb_threads(threads);
+    /* Indices out of range would read outside verts: such a mesh gets no tree at all. */
+    for (size_t i = 0; i < 3 * (size_t)m->ntris; i++)
+        if (m->tris[i] >= m->nverts)
+            return a;
+    a->ntris = m->ntris;
+    if (m->ntris == 0)
+        return a;
+    fill_ctx f;
+    memset(&f, 0, sizeof f);
+    f.m = m;
+    f.a = a;
+    f.prims = malloc((size_t)m->ntris * sizeof *f.prims);
+    if (!f.prims) {
+        free(a);
+        return NULL;
+    }
+    lzb_parallel_for(threads, (m->ntris + CHUNK - 1) / CHUNK, tri_boxes, &f);
+    lzb_params p = { 4, 4, 0, 1.0 };
+    lzb_tree t;
+    int ok = lzb_build(&t, f.prims, m->ntris, threads, &p);
+    free(f.prims);
+    f.prims = NULL;
+    if (!ok) {
+        free(a);
+        return NULL;
+    }
+    /* Leaves hold >= 1 triangle: at most ntris blocks and ntris 4-wide nodes. */
+    uint32_t cap = m->ntris;
+    collapse_ctx c;
+    c.t = &t;
+    c.m = m;
+    c.a = a;
+    c.leaf_slot = malloc((size_t)cap * sizeof *c.leaf_slot);
+    a->nodes = alloc16((size_t)cap * sizeof *a->nodes);
+    if (!c.leaf_slot || !a->nodes) {
+        free(c.leaf_slot);
+        free(a->nodes);
+        lzb_free(&t);
+        free(a);
+        return NULL;
+    }
+    collapse(&c, 0, 0);
+    /* Shrink the node array to its size (copy: posix_memalign memory has no realloc). */
+    node4 *nodes = alloc16((size_t)a->nnodes * sizeof *nodes);
+    if (nodes) {
+        memcpy(nodes, a->nodes, (size_t)a->nnodes * sizeof *nodes);
+        free(a->nodes);
+        a->nodes = nodes;
+    }
+    a->blocks = alloc16((size_t)a->nblocks * sizeof *a->blocks);
+    if (!a->blocks) {
+        free(c.leaf_slot);
+        free(a->nodes);
+        lzb_free(&t);
+        free(a);
+        return NULL;
+    }
+    f.t = &t;
+    f.leaf_slot = c.leaf_slot;
+    lzb_parallel_for(threads, (a->nblocks + CHUNK - 1) / CHUNK, fill_blocks, &f);
+    free(c.leaf_slot);
+    lzb_free(&t);
+    return a;
+}
+
+void lz_mesh_accel_free(lz_mesh_accel *a)
+{
+    if (!a)
+        return;
+    free(a->nodes);
+    free(a->blocks);
+    free(a);
+}
+
+size_t lz_mesh_accel_bytes(const lz_mesh_accel *a)
+{
+    if (!a)
+        return 0;
+    return sizeof *a + (size_t)a->nnodes * sizeof(node4) + (size_t)a->nblocks * sizeof(tri4);
+}
+
+uint64_t lz_mesh_accel_hash(const lz_mesh_accel *a)
+{
+    uint64_t h = 1469598103934665603ull;
+    if (!a)
+        return h;
+    h = lzb_fnv(h, a->nodes, (size_t)a->nnodes * sizeof *a->nodes);
+    h = lzb_fnv(h, a->blocks, (size_t)a->nblocks * sizeof *a->blocks);
+    return h;
+}
+
+void lz_mesh_accel_get_stats(const lz_mesh_accel *a, lz_mesh_accel_stats *st)
+{
+    memset(st, 0, sizeof *st);
+    if (!a)
+        return;
+    st->nodes = a->nnodes;
+    st->leaves = a->nblocks;
+    st->tris = a->ntris;
+    st->avg_fill = a->nblocks ? (double)a->ntris / a->nblocks : 0;
+    st->depth = a->depth;
+}
+
+/* ---- queries ---- */
+
+typedef struct mray {
+    float o[3], d[3], inv[3], invf[3];
+    int nb[3], fb[3];  /* b[] rows of the near and far planes per axis */
+    int kx, ky, kz;
+    float sx, sy, sz;
+} mray;
+
+/* 1 + 2 gamma(3) in float: widens far distances to cover slab rounding (Ize 2013). */
+#define FAR_WIDEN (1.0f + 2.0f * (3.0f * 0x1p-24f / (1.0f - 3.0f * 0x1p-24f)))
+
+static int setup_ray(mray *q, const lz_ray *r)
+{
+    const double dd[3] = { r->d.x, r->d.y, r->d.z };
+    const double od[3] = { r->o.x, r->o.y, r->o.z };
+    for (int k = 0; k < 3; k++) {
+        q->o[k] = (float)od[k];
+        q->d[k] = (float)dd[k];
+        q->inv[k] = 1.0f / q->d[k]; /* +-0 -> +-inf: the NaN slab is skipped */
+        q->invf[k] = q->inv[k] * FAR_WIDEN;
+        int neg = q->inv[k] < 0.0f;
+        q->nb[k] = 2 * k + neg;
+        q->fb[k] = 2 * k + 1 - neg;
+    }
+    float ax = fabsf(q->d[0]), ay = fabsf(q->d[1]), az = fabsf(q->d[2]);
+    int kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
+    int kx = kz == 2 ? 0 : kz + 1;
+    int ky = kx == 2 ? 0 : kx + 1;
+    if (q->d[kz] < 0.0f) {
+        int tmp = kx;
+        kx = ky;
+        ky = tmp;
+    }
+    q->kx = kx;
+    q->ky = ky;
+    q->kz = kz;
+    if (!(q->d[kz] != 0.0f))
+        return 0; /* zero or NaN direction: nothing to hit */
+    q->sx = q->d[kx] / q->d[kz];
+    q->sy = q->d[ky] / q->d[kz];
+    q->sz = 1.0f / q->d[kz];
+    return 1;
+}
+
+/* Portable kernels: one lane at a time, the same operations as the SIMD ones. */
+
+static int node_test_c(const node4 *n, const mray *q, float tmin, float tmax, float tn[4])
+{
+    int mask = 0;
+    for (int i = 0; i < 4; i++) {
+        float lo = tmin, hi = tmax;
+        for (int k = 0; k < 3; k++) {
+            float t0 = (n->b[q->nb[k]][i] - q->o[k]) * q->inv[k];
+            float t1 = (n->b[q->fb[k]][i] - q->o[k]) * q->invf[k];
+            lo = t0 > lo ? t0 : lo;
+            hi = t1 < hi ? t1 : hi;
+        }
+        tn[i] = lo;
+        if (lo <= hi)
+            mask |= 1 << i;
+    }
+    return mask;
+}
+
+/* Returns a mask of lanes hit with tmin < t < tmax; t[] gets their distances. */
+static int tri_test_c(const tri4 *b, const mray *q, float tmin, float tmax, float t[4])
+{
+    int mask = 0;
+    const int kx = q->kx, ky = q->ky, kz = q->kz;
+    for (int i = 0; i < 4; i++) {
+        float az = b->v[0][kz][i] - q->o[kz], bz = b->v[1][kz][i] - q->o[kz],
+              cz = b->v[2][kz][i] - q->o[kz];
+        float ax = (b->v[0][kx][i] - q->o[kx]) - q->sx * az;
+        float ay = (b->v[0][ky][i] - q->o[ky]) - q->sy * az;
+        float bx = (b->v[1][kx][i] - q->o[kx]) - q->sx * bz;
+        float by = (b->v[1][ky][i] - q->o[ky]) - q->sy * bz;
+        float cx = (b->v[2][kx][i] - q->o[kx]) - q->sx * cz;
+        float cy = (b->v[2][ky][i] - q->o[ky]) - q->sy * cz;
+        float u = cx * by - cy * bx;
+        float v = ax * cy - ay * cx;
+        float w = bx * ay - by * ax;
+        int neg = u < 0.0f || v < 0.0f || w < 0.0f;
+        int pos = u > 0.0f || v > 0.0f || w > 0.0f;
+        float det = u + v + w;
+        float tt = (u * (q->sz * az) + v * (q->sz * bz) + w * (q->sz * cz)) / det;
+        t[i] = tt;
+        if (!(neg && pos) && det != 0.0f && tt > tmin && tt < tmax)
+            mask |= 1 << i;
+    }
+    return mask;
+}
+
+#if LZ_BVH_SSE
+static inline int node_test_sse(const node4 *n, const mray *q, __m128 tmin, __m128 tmax,
+                                float tn[4])
+{
+    __m128 lo = tmin, hi = tmax;
+    for (int k = 0; k < 3; k++) {
+        __m128 o = _mm_set1_ps(q->o[k]);
+        __m128 t0 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n->b[q->nb[k]]), o), _mm_set1_ps(q->inv[k]));
+        __m128 t1 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n->b[q->fb[k]]), o), _mm_set1_ps(q->invf[k]));
+        lo = _mm_max_ps(t0, lo); /* returns lo when t0 is NaN */
+        hi = _mm_min_ps(t1, hi);
+    }
+    _mm_storeu_ps(tn, lo);
+    return _mm_movemask_ps(_mm_cmple_ps(lo, hi));
+}
+
+static inline int tri_test_sse(const tri4 *b, const mray *q, __m128 tmin, __m128 tmax, float t[4])
+{
+    const int kx = q->kx, ky = q->ky, kz = q->kz;
+    const __m128 ox = _mm_set1_ps(q->o[kx]), oy = _mm_set1_ps(q->o[ky]), oz = _mm_set1_ps(q->o[kz]);
+    const __m128 sx = _mm_set1_ps(q->sx), sy = _mm_set1_ps(q->sy), sz = _mm_set1_ps(q->sz);
+    __m128 az = _mm_sub_ps(_mm_load_ps(b->v[0][kz]), oz);
+    __m128 bz = _mm_sub_ps(_mm_load_ps(b->v[1][kz]), oz);
+    __m128 cz = _mm_sub_ps(_mm_load_ps(b->v[2][kz]), oz);
+    __m128 ax = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[0][kx]), ox), _mm_mul_ps(sx, az));
+    __m128 ay = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[0][ky]), oy), _mm_mul_ps(sy, az));
+    __m128 bx = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[1][kx]), ox), _mm_mul_ps(sx, bz));
+    __m128 by = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[1][ky]), oy), _mm_mul_ps(sy, bz));
+    __m128 cx = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[2][kx]), ox), _mm_mul_ps(sx, cz));
+    __m128 cy = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[2][ky]), oy), _mm_mul_ps(sy, cz));
+    __m128 u = _mm_sub_ps(_mm_mul_ps(cx, by), _mm_mul_ps(cy, bx));
+    __m128 v = _mm_sub_ps(_mm_mul_ps(ax, cy), _mm_mul_ps(ay, cx));
+    __m128 w = _mm_sub_ps(_mm_mul_ps(bx, ay), _mm_mul_ps(by, ax));
+    const __m128 zero = _mm_setzero_ps();
+    __m128 neg = _mm_or_ps(_mm_or_ps(_mm_cmplt_ps(u, zero), _mm_cmplt_ps(v, zero)), _mm_cmplt_ps(w, zero));
+    __m128 pos = _mm_or_ps(_mm_or_ps(_mm_cmpgt_ps(u, zero), _mm_cmpgt_ps(v, zero)), _mm_cmpgt_ps(w, zero));
+    int m = ~_mm_movemask_ps(_mm_and_ps(neg, pos)) & 15;
+    if (!m)
+        return 0;
+    __m128 det = _mm_add_ps(_mm_add_ps(u, v), w);
+    __m128 tt = _mm_add_ps(_mm_add_ps(_mm_mul_ps(u, _mm_mul_ps(sz, az)), _mm_mul_ps(v, _mm_mul_ps(sz, bz))),
+                           _mm_mul_ps(w, _mm_mul_ps(sz, cz)));
+    tt = _mm_div_ps(tt, det);
+    __m128 ok = _mm_and_ps(_mm_cmpneq_ps(det, zero),
+                           _mm_and_ps(_mm_cmpgt_ps(tt, tmin), _mm_cmplt_ps(tt, tmax)));
+    _mm_storeu_ps(t, tt);
+    return m & _mm_movemask_ps(ok);
+}
+#endif
+
+/*
+ * The float kernels decide which triangles are hit (watertight); each
+ * candidate's distance and barycentrics are then recomputed in double from
+ * the same float vertices and the caller's double ray, and the caller's
+ * tmin/tmax are applied to that double t.  So a surface's own rounding
+ * (a float t of 1e-5 for a true 1e-13 on a ray leaving it) never passes for
+ * a hit, and reported hits carry double precision.
+ */
+typedef struct dray {
+    double o[3], sx, sy, sz;
+    int kx, ky, kz;
+    double tmin, tmax; /* tmax: the nearest accepted hit so far */
+} dray;
+
+static void setup_dray(dray *p, const mray *q, const lz_ray *r, double tmin, double tmax)
+{
+    const double d[3] = { r->d.x, r->d.y, r->d.z };
+    p->o[0] = r->o.x;
+    p->o[1] = r->o.y;
+    p->o[2] = r->o.z;
+    p->kx = q->kx;
+    p->ky = q->ky;
+    p->kz = q->kz;
+    p->sx = d[q->kx] / d[q->kz];
+    p->sy = d[q->ky] / d[q->kz];
+    p->sz = 1.0 / d[q->kz];
+    p->tmin = tmin;
+    p->tmax = tmax;
+}
+
+/* Double t, u, v of lane i of a block; returns 0 if its determinant vanishes in double. */
+static int refine(const tri4 *b, int i, const dray *p, double *t, double *u, double *v)
+{
+    double px[3], py[3], pz[3];
+    for (int k = 0; k < 3; k++) {
+        double z = (double)b->v[k][p->kz][i] - p->o[p->kz];
+        px[k] = ((double)b->v[k][p->kx][i] - p->o[p->kx]) - p->sx * z;
+        py[k] = ((double)b->v[k][p->ky][i] - p->o[p->ky]) - p->sy * z;
+        pz[k] = p->sz * z;
+    }
+    double U = px[2] * py[1] - py[2] * px[1];
+    double V = px[0] * py[2] - py[0] * px[2];
+    double W = px[1] * py[0] - py[1] * px[0];
+    double det = U + V + W;
+    if (!(det != 0.0))
+        return 0;
+    *t = (U * pz[0] + V * pz[1] + W * pz[2]) / det;
+    *u = V / det;
+    *v = W / det;
+    return 1;
+}
+
+typedef struct mhit {
+    int64_t prim;
+    double t, u, v;
+} mhit;
+
+/* Shared traversal; any = 1 stops at the first hit.  Returns 1 on a hit. */
+static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhit *h)
+{
+    int32_t st[STACK_MAX];
+    float sd[STACK_MAX];
+    int sp = 0, found = 0;
+    int32_t cur = 0;
+    const float tmin = p->tmin > 0 ? lzb_round_down(p->tmin) : (float)p->tmin;
+    float tmax = lzb_round_up(p->tmax);
+#if LZ_BVH_SSE
+    const int simd = !force_portable;
+    const __m128 vtmin = _mm_set1_ps(tmin);
+#endif
+    for (;;) {
+        if (cur >= 0) {
+            const node4 *n = &a->nodes[cur];
+            float tn[4];
+            int mask;
+#if LZ_BVH_SSE
+            if (simd)
+                mask = node_test_sse(n, q, vtmin, _mm_set1_ps(tmax), tn);
+            else
+#endif
+                mask = node_test_c(n, q, tmin, tmax, tn);
+            if (mask) {
+                /* Nearest child next, the others pushed farthest first. */
+                int32_t c[4];
+                float d[4];
+                int nc = 0;
+                for (int i = 0; i < 4; i++) {
+                    if (!(mask & (1 << i)))
+                        continue;
+                    int j = nc++;
+                    while (j > 0 && d[j - 1] < tn[i]) {
+                        d[j] = d[j - 1];
+                        c[j] = c[j - 1];
+                        j--;
+                    }
+                    d[j] = tn[i];
+                    c[j] = n->child[i];
+                }
+                for (int i = 0; i < nc - 1 && sp < STACK_MAX; i++) {
+                    st[sp] = c[i];
+                    sd[sp] = d[i];
+                    sp++;
+                }
+                cur = c[nc - 1];
+                continue;
+            }
+        } else {
+            const tri4 *b = &a->blocks[~cur];
+            float t[4];
+            int mask;
+#if LZ_BVH_SSE
+            if (simd)
+                mask = tri_test_sse(b, q, vtmin, _mm_set1_ps(tmax), t);
+            else
+#endif
+                mask = tri_test_c(b, q, tmin, tmax, t);
+            for (int i = 0; mask && i < 4; i++) {
+                if (!(mask & (1 << i)))
+                    continue;
+                mask &= ~(1 << i);
+                double td, u, v;
+                if (!refine(b, i, p, &td, &u, &v)) {
+                    td = t[i]; /* float says hit, double says degenerate: keep float */
+                    u = v = 1.0 / 3.0;
+                }
+                if (!(td > p->tmin && td < p->tmax))
+                    continue;
+                h->prim = b->prim[i];
+                h->t = td;
+                h->u = u;
+                h->v = v;
+                found = 1;
+                if (any)
+                    return 1;
+                p->tmax = td;
+                tmax = lzb_round_up(td);
+            }
+        }
+        for (;;) {
+            if (sp == 0)
+                return found;
+            sp--;
+            if (sd[sp] <= tmax) {
+                cur = st[sp];
+                break;
+            }
+        }
+    }
+}
+
+int lz_mesh_accel_intersect(const lz_mesh_accel *a, const lz_mesh *m, const lz_ray *r,
+                            double tmin, double tmax, lz_hit *hit)
+{
+    (void)m;
+    if (!a || a->nnodes == 0)
+        return 0;
+    mray q;
+    if (!setup_ray(&q, r))
+        return 0;
+    dray p;
+    setup_dray(&p, &q, r, tmin, tmax);
+    mhit h;
+    if (!traverse(a, &q, &p, 0, &h))
+        return 0;
+    hit->t = h.t;
+    hit->u = h.u;
+    hit->v = h.v;
+    hit->prim = (int)h.prim;
+    return 1;
+}
+
+int lz_mesh_accel_occluded(const lz_mesh_accel *a, const lz_mesh *m, const lz_ray *r,
+                           double tmin, double tmax)
+{
+    (void)m;
+    if (!a || a->nnodes == 0)
+        return 0;
+    mray q;
+    if (!setup_ray(&q, r))
+        return 0;
+    dray p;
+    setup_dray(&p, &q, r, tmin, tmax);
+    mhit h;
+    return traverse(a, &q, &p, 1, &h);
+}
