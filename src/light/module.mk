@@ -1,0 +1,2 @@
+LIB_SRC += src/light/light.c src/light/shadow.c
+TEST_SRC += tests/unit/test_light.c
