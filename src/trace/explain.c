@@ -131,8 +131,8 @@ static const char *light_name(const lz_light *l)
 }
 
 #define V3F "<%.6g, %.6g, %.6g>"
-#define V3A(v) (v).x, (v).y, (v).z
-#define RGBA(c) (c).r, (c).g, (c).b
+#define V3A(v) (v).x + 0.0, (v).y + 0.0, (v).z + 0.0 /* + 0.0 prints -0 as 0 */
+#define RGBA(c) (c).r + 0.0, (c).g + 0.0, (c).b + 0.0
 
 static void print_node(out *o, const lz_explain *ex, const lz_scene *s, int i)
 {
