@@ -155,6 +155,23 @@ int lz_mesh_object_intersect(const lz_object *o, const lz_ray *r, double tmin, d
                       : lz_mesh_intersect_brute(m, &l, lo, hi, hit);
     if (!ok)
         return 0;
+    if (m->accel) {
+        /*
+         * The tree finds the triangle with a watertight single-precision test;
+         * the depth and weights of that triangle are then recomputed with
+         * POV-Ray's double-precision test, so hit points (and what is shaded
+         * from them) carry double precision as in POV-Ray.  If POV's test
+         * misses (a ray exactly on an edge) the tree's values stand.
+         */
+        mesh_tri tr;
+        double t, u, v;
+        if (setup_tri(m, (uint32_t)hit->prim, &tr) &&
+            hit_tri(&tr, &l, -HUGE_VAL, HUGE_VAL, &t, &u, &v) && t > lo && t < hi) {
+            hit->t = t;
+            hit->u = u;
+            hit->v = v;
+        }
+    }
     hit->t /= len;
     hit->obj = o;
     return hit->t > tmin && hit->t < tmax;
