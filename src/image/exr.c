@@ -184,7 +184,9 @@ luz_status lz_image_write_exr(const float *rgb, int w, int h, const char *path,
         opt = &defaults;
     }
     if (!rgb || !path || w <= 0 || h <= 0 || w > LZ_IMAGE_MAX_DIM || h > LZ_IMAGE_MAX_DIM ||
-        (size_t)w * (size_t)h > LZ_IMAGE_MAX_PIXELS || opt->nlayers < 0 || opt->nattrs < 0) {
+        (size_t)w * (size_t)h > LZ_IMAGE_MAX_PIXELS || opt->nlayers < 0 || opt->nattrs < 0 ||
+        (opt->nlayers > 0 && !opt->layers) ||
+        (opt->nattrs > 0 && (!opt->attr_names || !opt->attr_values))) {
         if (err && errsize)
             snprintf(err, errsize, "%s: bad arguments for EXR output", path ? path : "(null)");
         return LUZ_ERR_INVALID_ARG;

@@ -347,7 +347,10 @@ luz_status lz_image_read(const char *path, float **rgb, int *w, int *h, int *max
     fclose(fp);
 
     msg[0] = '\0';
-    if (len >= 8 && data[0] == 137 && data[1] == 'P' && data[2] == 'N' && data[3] == 'G')
+    if (len == 0) {
+        st = LUZ_ERR_IO;
+        snprintf(msg, sizeof msg, "empty file");
+    } else if (len >= 8 && data[0] == 137 && data[1] == 'P' && data[2] == 'N' && data[3] == 'G')
         st = lz_png_decode(data, len, rgb, w, h, &mv, msg, sizeof msg);
     else if (len >= 2 && data[0] == 'P' && data[1] == '6')
         st = lz_ppm_decode(data, len, rgb, w, h, &mv, msg, sizeof msg);
