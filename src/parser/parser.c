@@ -1,19 +1,195 @@
 /* SPDX-License-Identifier: MIT */
-/* parser.c - PLACEHOLDER until the parser lands. */
+/*
+ * parser.c - the entry points and the top level of a scene file: objects,
+ * lights, camera, background, global_settings.  See pstate.h for how the
+ * parser's files fit together.
+ */
 #include "parser/parser.h"
+
+#include <errno.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "parser/pstate.h"
+
+/* ---- background, global_settings (section 7) ---- */
+
+static void parse_background(pz *P)
+{
+    pz_tok open = *pz_expect(P, '{', "after 'background'");
+    P->scene->globals.background = pz_round_colour(pz_colour(P));
+    pz_close(P, &open, "background");
+}
+
+static int clamp_int(double v, int lo, int hi)
+{
+    return v < lo ? lo : v > hi ? hi : (int)v;
+}
+
+static void global_item(pz *P, const pz_tok *kw)
+{
+    lz_globals *g = &P->scene->globals;
+    switch (kw->kw) {
+    case KW_max_trace_level: g->max_trace_level = clamp_int(pz_float(P), 1, 256); return;
+    case KW_adc_bailout: g->adc_bailout = pz_float(P); return;
+    case KW_assumed_gamma: g->assumed_gamma = pz_float(P); return;
+    case KW_ambient_light: g->ambient_light = pz_round_rgb(pz_colour(P)); return;
+    /*
+     * Accepted and ignored because they cannot change a luz render:
+     * charset (string decoding of text objects), noise_generator and
+     * number_of_waves (patterns other than checker), hf_gray_16 (height
+     * field output), irid_wavelength (irid), max_intersections (obsolete).
+     */
+    case KW_charset: pz_next(P); return;
+    case KW_noise_generator:
+    case KW_number_of_waves:
+    case KW_max_intersections: pz_float(P); return;
+    case KW_hf_gray_16:
+        if (pz_starts_float(P))
+            pz_float(P);
+        return;
+    case KW_irid_wavelength: pz_colour(P); return;
+    default:
+        /* radiosity, photons, subsurface, mm_per_unit ... */
+        pz_unsupported(P, kw);
+        if (pz_peek(P)->type == '{')
+            pz_skip_block(P);
+        else if (pz_starts_float(P))
+            pz_float(P);
+        return;
+    }
+}
+
+static void parse_global_settings(pz *P)
+{
+    pz_tok open = *pz_expect(P, '{', "after 'global_settings'");
+    for (;;) {
+        pz_tok kw = *pz_next(P);
+        if (kw.type != TK_KW) {
+            pz_unget(P);
+            break;
+        }
+        global_item(P, &kw);
+    }
+    pz_close(P, &open, "global_settings");
+}
+
+/* ---- top level ---- */
+
+static void statement(pz *P, const pz_tok *t)
+{
+    char b[64];
+    if (t->type == TK_KW) {
+        if (pz_is_object_kw(t->kw)) {
+            pz_emit(P, pz_parse_object(P, t));
+            return;
+        }
+        switch (t->kw) {
+        case KW_camera: {
+            pz_camera *c = pz_parse_camera(P, NULL);
+            pz_camera_store(P, c);
+            return;
+        }
+        case KW_background: parse_background(P); return;
+        case KW_global_settings: parse_global_settings(P); return;
+        case KW_UNSUPPORTED:
+            pz_unsupported(P, t);
+            if (pz_peek(P)->type != '{')
+                pz_fatal_at(P, t, "cannot go on after '%.*s'", t->len, t->s);
+            pz_skip_block(P);
+            return;
+        default: break;
+        }
+    }
+    if (t->type == ';')
+        return;
+    if (t->type == TK_IDENT) {
+        pz_sym *s = pz_lookup(P, t->s, t->len);
+        if (!s)
+            pz_fatal_at(P, t, "unknown identifier '%.*s'", t->len, t->s);
+        if (s->val.type == PV_OBJECT)
+            pz_fatal_at(P, t, "a declared object is placed with object { %.*s }", t->len, t->s);
+    }
+    pz_fatal_at(P, t, "expected an object, light_source, camera, background or global_settings, "
+                      "found %s", pz_tok_desc(P, t, b, sizeof b));
+}
+
+static void predeclare(pz *P)
+{
+    /* luz-only blocks: #ifdef (luz) ... #end; POV-Ray skips them */
+    pz_sym *s = pz_define(P, "luz", 3, 0);
+    s->val.type = PV_NUM;
+    s->val.n = 1;
+    s->val.v[0] = 1;
+}
+
+static void release(pz *P)
+{
+    pz_src *s = P->srcs;
+    while (s) {
+        pz_src *n = s->next;
+        free(s->text);
+        s = n;
+    }
+    P->srcs = NULL;
+    pz_arena_free(P);
+}
+
+static luz_status run(lz_scene *s, const char *path, const char *text, const char *name,
+                      const lz_parse_opts *opt, lz_diag_list *d)
+{
+    pz *P = calloc(1, sizeof *P);
+    if (!P) {
+        lz_diag_add(d, LUZ_SEVERITY_ERROR, name, 0, 0, "out of memory");
+        return LUZ_ERR_NOMEM;
+    }
+    P->scene = s;
+    P->diag = d;
+    if (opt)
+        P->opt = *opt;
+    P->version = 3.7;
+    pz_kw_init(&P->kwt);
+    luz_status st = LUZ_OK;
+    if (setjmp(P->fail) == 0) {
+        pz_symtab_init(P);
+        predeclare(P);
+        pz_src *src;
+        if (path) {
+            src = pz_load_file(P, path, NULL);
+            if (!src) {
+                lz_diag_add(d, LUZ_SEVERITY_ERROR, path, 0, 0, "cannot open '%s': %s", path,
+                            strerror(errno));
+                release(P);
+                free(P);
+                return LUZ_ERR_IO;
+            }
+        } else {
+            src = pz_add_text(P, text, name ? name : "<string>");
+        }
+        P->main_dir = src->dir;
+        pz_push_frame(P, src, src->text, 1, src->text, FR_FILE);
+        for (;;) {
+            pz_tok t = *pz_next(P);
+            if (t.type == TK_EOF)
+                break;
+            statement(P, &t);
+        }
+    }
+    if (P->nerrors)
+        st = LUZ_ERR_PARSE;
+    release(P);
+    free(P);
+    return st;
+}
 
 luz_status lz_parse_file(lz_scene *s, const char *path, const lz_parse_opts *opt,
                          lz_diag_list *d)
 {
-    (void)s;
-    (void)opt;
-    lz_diag_add(d, LUZ_SEVERITY_ERROR, path, 0, 0, "the parser is not written yet");
-    return LUZ_ERR_UNSUPPORTED;
+    return run(s, path, NULL, path, opt, d);
 }
 
 luz_status lz_parse_string(lz_scene *s, const char *text, const char *name,
                            const lz_parse_opts *opt, lz_diag_list *d)
 {
-    (void)text;
-    return lz_parse_file(s, name, opt, d);
+    return run(s, NULL, text ? text : "", name, opt, d);
 }

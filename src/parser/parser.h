@@ -18,6 +18,9 @@ typedef struct lz_parse_opts {
     const char *const *include_dirs; /* after the scene's folder, before POV-Ray's */
     size_t ninclude_dirs;
     int no_system_includes;          /* 1: skip POV-Ray's installed include folder */
+    /* Added by the parser: the render size, for image_width / image_height
+     * (0: POV-Ray's default 640x480). */
+    int image_width, image_height;
 } lz_parse_opts;
 
 /*
