@@ -28,6 +28,22 @@ else
 Q := @
 endif
 
+# Optional libraries are tri-state: auto (default: use when pkg-config finds it),
+# yes (stop if missing), no.  Only the files that use one see its flags.
+WITH_OPENEXR ?= auto
+ifeq ($(WITH_OPENEXR),auto)
+WITH_OPENEXR := $(shell $(PKG_CONFIG) --exists OpenEXR 2>/dev/null && echo yes || echo no)
+else ifeq ($(WITH_OPENEXR),yes)
+ifneq ($(shell $(PKG_CONFIG) --exists OpenEXR 2>/dev/null && echo ok),ok)
+$(error WITH_OPENEXR=yes but pkg-config cannot find OpenEXR: install libopenexr-dev)
+endif
+endif
+
+# A changed setting rebuilds what depends on it.
+SETTINGS := WITH_OPENEXR=$(WITH_OPENEXR)
+SETTINGS_FILE := build/settings
+$(shell mkdir -p build; [ "$$(cat $(SETTINGS_FILE) 2>/dev/null)" = "$(SETTINGS)" ] || echo "$(SETTINGS)" > $(SETTINGS_FILE))
+
 LIB_SRC :=
 TEST_SRC :=
 include src/base/module.mk
@@ -99,17 +115,17 @@ build/test/registry.o: build/test/registry.c
 
 build/test/unit: $(TEST_OBJ) $(TEST_LIB_OBJ)
 	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $^ -lm
+	$(Q)$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $^ $(LZ_LIBS)
 
 build/test/embed: tests/api/embed.c build/test/libluz-san.a
 	@mkdir -p $(dir $@)
-	$(Q)$(CC) -Iinclude $(LZ_WARN) $(SAN_FLAGS) -o $@ $< build/test/libluz-san.a -lm -pthread
+	$(Q)$(CC) -Iinclude $(LZ_WARN) $(SAN_FLAGS) -o $@ $< build/test/libluz-san.a $(LZ_LIBS)
 
 build/test/libluz-san.a: $(TEST_LIB_OBJ)
 	$(Q)rm -f $@ && ar rcs $@ $^
 
 build/test/luz: $(CLI_SRC:%.c=build/test/%.o) build/test/libluz-san.a
-	$(Q)$(CC) $(TEST_CFLAGS) -o $@ $^ -lm
+	$(Q)$(CC) $(TEST_CFLAGS) -o $@ $^ $(LZ_LIBS)
 
 T ?=
 test: all build/test/unit build/test/embed build/test/luz
@@ -126,6 +142,9 @@ references: build/luz build/tools/imgdiff
 
 config:
 	@echo "CC=$(CC) CFLAGS=$(CFLAGS) PREFIX=$(PREFIX)"
+	@echo "$(SETTINGS)"
+
+build/obj/src/image/exr.o build/test/src/image/exr.o: $(SETTINGS_FILE)
 
 # ---- install ----
 install: all

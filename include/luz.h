@@ -274,13 +274,14 @@ LUZ_API float *luz_image_pixels(luz_image *image);
 LUZ_API const char *luz_image_last_error(const luz_image *image);
 
 typedef struct luz_write_options {
-    int bits;   /* 8 (default) or 16; PNG and PPM only */
+    int bits;   /* 0 (default): the format's own (8 for PNG/PPM); 8 or 16 for PNG and PPM */
     int linear; /* 1: write linear values (POV-Ray's File_Gamma=1.0); 0: sRGB */
 } luz_write_options;
 
 LUZ_API void luz_write_options_init(luz_write_options *opt);
 /*
- * Writes the image; the format comes from the extension (.png, .ppm, .pfm).
+ * Writes the image; the format comes from the extension (.png, .ppm, .pfm,
+ * and .exr in builds with OpenEXR).
  * The file is written under a temporary name beside the target and renamed,
  * so a failure never leaves a half-written file.  opt may be NULL.
  * Returns LUZ_ERR_UNSUPPORTED for an unknown extension or .exr in a build

@@ -693,7 +693,7 @@ const char *luz_image_last_error(const luz_image *im) { return im ? im->error : 
 void luz_write_options_init(luz_write_options *opt)
 {
     if (opt) {
-        opt->bits = 8;
+        opt->bits = 0; /* the format's default: 8 for PNG/PPM, float for PFM, half for EXR */
         opt->linear = 0;
     }
 }

@@ -366,10 +366,8 @@ int main(int argc, char **argv)
     }
     luz_write_options wopt;
     luz_write_options_init(&wopt);
-    wopt.bits = o.bits_given ? o.bits : 0;
+    wopt.bits = o.bits_given ? o.bits : 0; /* 0: the format's default */
     wopt.linear = o.linear;
-    if (!o.bits_given && !ends_with(output, ".pfm"))
-        wopt.bits = 8;
     ls = luz_image_write(img, output, &wopt);
     if (ls != LUZ_OK) {
         fprintf(stderr, "luz: %s\n", luz_image_last_error(img));

@@ -88,7 +88,14 @@ unsigned lz_encode_channel(double v, int bits, int linear)
         return 0;
     if (v >= 1.0)
         return (unsigned)maxq;
-    return (unsigned)floor(v * maxq + 0.5);
+    /*
+     * POV-Ray keeps pixels as float and scales them in float arithmetic
+     * (value * max with both float), then adds 0.5 in double and floors.
+     * The float product matters: linear 0.7 gives 45874.5f and so 45875,
+     * where the double product would give 45874.49999... and 45874.
+     */
+    float scaled = (float)v * (float)maxq;
+    return (unsigned)floor((double)scaled + 0.5);
 }
 
 /* Writes buf to a fresh temporary file beside path and renames it over

@@ -1133,3 +1133,11 @@ TEST(image_diff_hdr_metrics)
     lz_image_diff_hdr(a, a, 4, 1, 0, &s, NULL);
     CHECK_EQ(s.max, 0);
 }
+
+/* Regression: POV-Ray scales in float, so linear 0.7 (stored as float) is 45875, not 45874. */
+TEST(image_encode_float_scaling_like_povray)
+{
+    CHECK_EQ(lz_encode_channel((float)0.7, 16, 1), 45875);
+    CHECK_EQ(lz_encode_channel((float)0.55, 16, 1), 36044);
+    CHECK_EQ(lz_encode_channel((float)0.95, 16, 1), 62258);
+}
