@@ -124,10 +124,11 @@ static const char *shape_name(lz_shape s)
 
 static const char *light_name(const lz_light *l)
 {
-    const char *k = l->kind == LZ_LIGHT_SPOT ? "spotlight" : "point";
-    if (l->kind == LZ_LIGHT_PARALLEL || l->parallel)
-        k = l->kind == LZ_LIGHT_SPOT ? "parallel spotlight" : "parallel";
-    return k;
+    int spot = l->kind == LZ_LIGHT_SPOT, par = l->kind == LZ_LIGHT_PARALLEL || l->parallel;
+    if (l->area)
+        return spot ? (par ? "parallel area spotlight" : "area spotlight")
+                    : (par ? "parallel area light" : "area light");
+    return spot ? (par ? "parallel spotlight" : "spotlight") : (par ? "parallel" : "point");
 }
 
 #define V3F "<%.6g, %.6g, %.6g>"

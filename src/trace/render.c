@@ -205,9 +205,11 @@ static void render_block(lz_tracer *t, render_job *j, int b)
 /* Calls the progress callback if rows completed since the last call; caller holds mu. */
 static void report_locked(render_job *j)
 {
-    if (!j->p->progress || j->rows_done == j->reported || j->cancel)
+    if (j->rows_done == j->reported)
         return;
     j->reported = j->rows_done;
+    if (!j->p->progress || j->cancel)
+        return;
     int rows = j->rows_done;
     pthread_mutex_unlock(&j->mu);
     int stop = j->p->progress(j->p->user, rows, j->p->height);

@@ -450,14 +450,14 @@ static float *render(lz_scene *s, int threads, int aa, int jitter)
 {
     lz_render_params p;
     memset(&p, 0, sizeof p);
-    p.width = 37;
-    p.height = 29;
+    p.width = 64;
+    p.height = 70;
     p.threads = threads;
     p.antialias = aa;
     p.aa_threshold = 0.1;
     p.aa_depth = 3;
     p.jitter = jitter;
-    float *px = malloc(sizeof(float) * 3 * 37 * 29);
+    float *px = malloc(sizeof(float) * 3 * 64 * 70);
     CHECK(lz_render(s, &p, px) == LUZ_OK);
     return px;
 }
@@ -466,17 +466,17 @@ TEST(trace_thread_count_determinism)
 {
     lz_scene *s = render_scene();
     float *a = render(s, 1, 0, 0), *b = render(s, 3, 0, 0);
-    CHECK(memcmp(a, b, sizeof(float) * 3 * 37 * 29) == 0);
+    CHECK(memcmp(a, b, sizeof(float) * 3 * 64 * 70) == 0);
     free(b);
     /* Not all black: something was traced. */
     double sum = 0;
-    for (int i = 0; i < 3 * 37 * 29; i++)
+    for (int i = 0; i < 3 * 64 * 70; i++)
         sum += a[i];
     CHECK(sum > 10);
     free(a);
     a = render(s, 1, 1, 1);
     b = render(s, 3, 1, 1);
-    CHECK(memcmp(a, b, sizeof(float) * 3 * 37 * 29) == 0);
+    CHECK(memcmp(a, b, sizeof(float) * 3 * 64 * 70) == 0);
     free(a);
     free(b);
     lz_scene_free(s);
@@ -488,7 +488,7 @@ TEST(trace_aa_without_jitter_is_exact_average)
     lz_scene *s = render_scene();
     float *plain = render(s, 1, 0, 0), *aa = render(s, 2, 1, 0);
     int changed = 0;
-    for (int i = 0; i < 3 * 37 * 29; i++)
+    for (int i = 0; i < 3 * 64 * 70; i++)
         changed += plain[i] != aa[i];
     CHECK(changed > 0);
     /* The top-left background pixel has background all around: unchanged. */
