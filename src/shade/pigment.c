@@ -10,9 +10,15 @@
 
 #include <math.h>
 
-/* POV-Ray's SMALL_TOLERANCE, added before flooring so faces lying exactly on
- * an integer plane pick the same square consistently (pattern.cpp checker). */
-#define CHECKER_TOLERANCE 1e-3
+/*
+ * Added before flooring so faces lying exactly on an integer plane pick the
+ * same square consistently.  Old POV-Ray sources use SMALL_TOLERANCE (1e-3)
+ * here, but POV-Ray 3.7.0.10 itself behaves as EPSILON = 1e-10: probed with
+ * povray, a point 1e-9 below an integer still lies in the lower square and one
+ * 1e-11 below already in the upper one.  With 1e-3, far checker floors differed
+ * from POV-Ray on about 0.1% of the pixels.
+ */
+#define CHECKER_TOLERANCE 1e-10
 
 int lz_checker_value(lz_vec3 p)
 {

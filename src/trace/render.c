@@ -34,11 +34,24 @@
 
 lz_ray lz_camera_ray(const lz_camera *c, int width, int height, double x, double y)
 {
-    /* Section 1: x0 = (i + 0.5)/W - 0.5, y0 = 0.5 - (j + 0.5)/H, through the pixel centre. */
+    /*
+     * Section 1: x0 = (i + 0.5)/W - 0.5, y0 = 0.5 - (j + 0.5)/H, through the pixel
+     * centre.  The arithmetic follows POV-Ray's CreateCameraRay step by step (shift by
+     * half a pixel, y0 from (H - 1) - y, direction + x0 right + y0 up summed left to
+     * right, normalised by division), so far-away hits land on the same side of a
+     * checker edge as in POV-Ray.
+     */
     lz_ray r;
-    double x0 = (x + 0.5) / width - 0.5, y0 = 0.5 - (y + 0.5) / height;
+    double xs = x + 0.5, ys = y - 0.5;
+    double x0 = xs / width - 0.5, y0 = ((height - 1) - ys) / height - 0.5;
+    lz_vec3 d = v3(c->direction.x + x0 * c->right.x, c->direction.y + x0 * c->right.y,
+                   c->direction.z + x0 * c->right.z);
+    d = v3(d.x + y0 * c->up.x, d.y + y0 * c->up.y, d.z + y0 * c->up.z);
+    double len = v3_len(d);
+    if (len > 0.0)
+        d = v3(d.x / len, d.y / len, d.z / len);
     r.o = c->location;
-    r.d = v3_norm(v3_add(c->direction, v3_add(v3_scale(c->right, x0), v3_scale(c->up, y0))));
+    r.d = d;
     return r;
 }
 

@@ -32,9 +32,11 @@ TEST(shade_checker_parity_and_tolerance)
     CHECK_EQ(lz_checker_value(v3(1.5, 0.5, 0.5)), 1);
     CHECK_EQ(lz_checker_value(v3(-0.5, 0.5, 0.5)), 1); /* floor(-0.5) = -1: odd */
     CHECK_EQ(lz_checker_value(v3(1.5, 1.5, 0.5)), 0);
-    /* floor(x + 1e-3): a point 0.0005 below an integer already counts as the next square. */
-    CHECK_EQ(lz_checker_value(v3(0.9995, 0.5, 0.5)), 1);
-    CHECK_EQ(lz_checker_value(v3(0.998, 0.5, 0.5)), 0);
+    /* floor(x + 1e-10), as probed on POV-Ray 3.7: 1e-9 below an integer is still the lower
+     * square, 1e-11 below already the upper one. */
+    CHECK_EQ(lz_checker_value(v3(1 - 1e-9, 0.5, 0.5)), 0);
+    CHECK_EQ(lz_checker_value(v3(1 - 1e-11, 0.5, 0.5)), 1);
+    CHECK_EQ(lz_checker_value(v3(0.9995, 0.5, 0.5)), 0);
 }
 
 TEST(shade_checker_pattern_transform)
