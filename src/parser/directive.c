@@ -749,8 +749,9 @@ static void dir_include(pz *P, const pz_tok *d)
 
 static void dir_message(pz *P, const pz_tok *d)
 {
-    char *msg = pz_string(P);
-    size_t n = strlen(msg);
+    const char *text = pz_string(P);
+    size_t n = strlen(text);
+    char *msg = pz_strndup(P, text, n);
     while (n && (msg[n - 1] == '\n' || msg[n - 1] == '\r'))
         msg[--n] = '\0';
     if (d->kw == KW_debug)

@@ -287,27 +287,10 @@ static pz_value string_float_func(pz *P, const pz_tok *f)
 
 static pz_value ident_value(pz *P, const pz_tok *t)
 {
-    pz_sym *s = pz_lookup(P, t->s, t->len);
-    if (!s || s->val.type == PV_NONE) {
+    const pz_value *v = pz_ident_lookup(P, t);
+    if (!v || v->type == PV_NONE) {
         pz_error_at(P, t, "unknown identifier '%.*s'", t->len, t->s);
         return num1(0);
-    }
-    pz_value *v = &s->val;
-    while (v->type == PV_ARRAY && pz_peek(P)->type == '[') {
-        pz_array *a = v->ptr;
-        size_t idx = 0;
-        for (int d = 0; d < a->ndims; d++) {
-            pz_expect(P, '[', "for the array index");
-            pz_tok it = *pz_peek(P);
-            double f = pz_float(P);
-            pz_expect(P, ']', "after the array index");
-            if (!(f >= 0 && f < a->dims[d]))
-                pz_fatal_at(P, &it, "array index %g out of range 0..%d", f, a->dims[d] - 1);
-            idx = idx * (size_t)a->dims[d] + (size_t)f;
-        }
-        v = &a->elems[idx];
-        if (v->type == PV_NONE)
-            pz_fatal_at(P, t, "array element of '%.*s' used before it was set", t->len, t->s);
     }
     if (v->type != PV_NUM)
         pz_fatal_at(P, t, "wrong type: '%.*s' is not a float, vector or colour", t->len, t->s);
@@ -589,6 +572,16 @@ static pz_value parse_cond(pz *P)
 }
 
 pz_value pz_expression(pz *P) { return parse_cond(P); }
+
+/* A float at the additive level: for lists inside < > (matrix) where '>' ends the list. */
+double pz_float_component(pz *P)
+{
+    pz_tok at = *pz_peek(P);
+    pz_value v = parse_add(P);
+    if (v.n != 1)
+        pz_fatal_at(P, &at, "wrong type: expected a float, found a %d-component vector", v.n);
+    return v.v[0];
+}
 
 double pz_float(pz *P)
 {

@@ -23,7 +23,7 @@ static const char *const unsupported[] = {
     "collect", "color_map", "colour_map", "component", "composite", "contained_by",
     "control0", "control1", "count", "crackle", "crand", "cube", "cubic",
     "cubic_spline", "cubic_wave", "cutaway_textures", "cylindrical", "datetime", "density",
-    "density_file", "density_map", "dents", "df3", "dispersion", "dispersion_samples",
+    "density_file", "density_map", "dents", "df3", "difference", "sphere_sweep", "lemon", "reflection_dummy", "dispersion", "dispersion_samples",
     "dist_exp", "distance", "eccentricity", "error_bound", "evaluate", "expand_thresholds",
     "extinction", "face_indices_dummy", "facets", "fclose", "file_gamma", "fisheye",
     "flatness", "flip", "focal_point", "fog", "fog_alt", "fog_offset", "fog_type", "fopen",

@@ -15,11 +15,11 @@
     X(box) X(brilliance) X(camera) X(case) X(ceil) X(charset) X(checker) X(chr) X(circular) \
     X(clock) X(clock_delta) X(clock_on) X(color) X(colour) X(concat) X(cone) \
     X(conserve_energy) X(cos) X(cosh) X(cylinder) X(debug) X(declare) X(defined) \
-    X(degrees) X(difference) X(diffuse) X(dimension_size) X(dimensions) X(direction) \
+    X(degrees) X(diffuse) X(dimension_size) X(dimensions) X(direction) \
     X(disc) X(div) X(double_illuminate) X(else) X(elseif) X(emission) X(end) X(error) X(exp) \
     X(exponent) X(face_indices) X(fade_color) X(fade_colour) X(fade_distance) X(fade_power) \
     X(falloff) X(false) X(file_exists) X(filter) X(final_clock) X(final_frame) X(finish) \
-    X(floor) X(for) X(frame_number) X(fresnel) X(frequency) X(global_settings) X(gray) X(green) X(grey) \
+    X(floor) X(for) X(frame_number) X(fresnel) X(global_settings) X(gray) X(green) X(grey) \
     X(hf_gray_16) X(hollow) X(if) X(ifdef) X(ifndef) X(image_height) X(image_width) \
     X(include) X(initial_clock) X(initial_frame) X(inside_vector) X(int) X(interior) \
     X(inverse) X(ior) X(irid_wavelength) X(jitter) X(light_source) X(ln) X(local) X(location) X(log) \

@@ -9,6 +9,7 @@
 #include <errno.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 #include "parser/pstate.h"
 
@@ -128,7 +129,10 @@ static void release(pz *P)
     pz_src *s = P->srcs;
     while (s) {
         pz_src *n = s->next;
-        free(s->text);
+        if (s->mapped)
+            munmap(s->text, s->len);
+        else
+            free(s->text);
         s = n;
     }
     P->srcs = NULL;

@@ -134,6 +134,7 @@ typedef struct pz_src {
     size_t len;
     const char *name; /* interned in the scene */
     char *dir;        /* folder of the file, "" for none */
+    int mapped;       /* text is an mmap of the file */
 } pz_src;
 
 typedef enum pz_fkind { FR_FILE, FR_MACRO } pz_fkind;
@@ -270,6 +271,11 @@ void pz_finish_checks(pz *P);
 
 /* ---- expr.c ---- */
 double pz_float(pz *P);
+double pz_float_component(pz *P);
+/* After an identifier token: its value, array indices included; NULL if unknown. */
+const pz_value *pz_ident_lookup(pz *P, const pz_tok *name);
+/* Type of an identifier's value as the grammar sees it (arrays: their first element's). */
+pz_vtype pz_ident_type(pz *P, const pz_tok *name);
 lz_vec3 pz_vector(pz *P);            /* floats promote to <f,f,f> */
 void pz_vector_n(pz *P, double *v, int n);
 lz_colour pz_colour(pz *P);          /* with optional color/colour keyword */

@@ -12,10 +12,15 @@
  */
 #include "parser/pstate.h"
 
+#include <errno.h>
+#include <fcntl.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 /* ---- diagnostics ---- */
 
@@ -92,39 +97,49 @@ static pz_src *new_src(pz *P, char *text, size_t len, const char *name)
     return s;
 }
 
-/* Reads a whole file; NULL if it cannot be opened (errno kept). */
+/*
+ * Reads a whole file in one go: mapped when the system allows it (no copy,
+ * which matters for a 40 MB mesh2), else read into one buffer of the file's
+ * size.  The scanner never needs a terminating NUL.  NULL if the file cannot
+ * be opened (errno kept).
+ */
 pz_src *pz_load_file(pz *P, const char *path, const pz_tok *where)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
+    int fd = open(path, O_RDONLY);
+    if (fd < 0)
         return NULL;
-    size_t cap = 1 << 16, len = 0;
-    char *buf = malloc(cap + 1);
-    while (buf) {
-        size_t n = fread(buf + len, 1, cap - len, f);
-        len += n;
-        if (len < cap)
-            break;
-        char *nb = cap < ((size_t)1 << 40) ? realloc(buf, cap * 2 + 1) : NULL;
-        if (!nb) {
-            free(buf);
-            buf = NULL;
-            break;
+    struct stat st;
+    if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+        close(fd);
+        pz_fatal_at(P, where, "cannot read '%s' (not a regular file)", path);
+    }
+    size_t size = (size_t)st.st_size;
+    if (size > 0) {
+        void *map = mmap(NULL, size, PROT_READ, MAP_PRIVATE, fd, 0);
+        if (map != MAP_FAILED) {
+            close(fd);
+            pz_src *s = new_src(P, map, size, path);
+            s->mapped = 1;
+            return s;
         }
-        buf = nb;
-        cap *= 2;
     }
-    int bad = ferror(f);
-    fclose(f);
-    if (!buf)
+    char *buf = malloc(size + 1);
+    if (!buf) {
+        close(fd);
         pz_fatal_at(P, where, "out of memory reading '%s'", path);
-    if (bad) {
-        free(buf);
-        pz_fatal_at(P, where, "cannot read '%s'", path);
     }
+    size_t len = 0;
+    while (len < size) {
+        ssize_t n = read(fd, buf + len, size - len);
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0)
+            break;
+        len += (size_t)n;
+    }
+    close(fd);
     buf[len] = '\0';
-    pz_src *s = new_src(P, buf, len, path);
-    return s;
+    return new_src(P, buf, len, path);
 }
 
 pz_src *pz_add_text(pz *P, const char *text, const char *name)

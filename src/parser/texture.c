@@ -37,7 +37,7 @@ static lz_xform parse_matrix(pz *P, const pz_tok *kw)
     for (int i = 0; i < 12; i++) {
         if (i > 0)
             pz_expect(P, ',', "between the 12 matrix values");
-        m[i] = pz_float(P);
+        m[i] = pz_float_component(P);
         if (!isfinite(m[i]))
             pz_fatal_at(P, kw, "the matrix has a NaN or infinite value");
     }
@@ -317,13 +317,13 @@ void pz_parse_finish_body(pz *P, lz_finish *f)
     const pz_tok *t = pz_peek(P);
     if (t->type == TK_IDENT) {
         pz_tok id = *t;
-        pz_sym *s = pz_lookup(P, id.s, id.len);
-        if (!s)
-            pz_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
-        if (s->val.type != PV_FINISH)
-            pz_fatal_at(P, &id, "wrong type: '%.*s' is not a finish", id.len, id.s);
         pz_next(P);
-        *f = *(lz_finish *)s->val.ptr;
+        const pz_value *v = pz_ident_lookup(P, &id);
+        if (!v)
+            pz_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
+        if (v->type != PV_FINISH)
+            pz_fatal_at(P, &id, "wrong type: '%.*s' is not a finish", id.len, id.s);
+        *f = *(lz_finish *)v->ptr;
     }
     int albedo[3] = { 0, 0, 0 };
     for (;;) {
@@ -369,13 +369,13 @@ void pz_parse_texture_body(pz *P, lz_texture *tx)
     const pz_tok *t = pz_peek(P);
     if (t->type == TK_IDENT) {
         pz_tok id = *t;
-        pz_sym *s = pz_lookup(P, id.s, id.len);
-        if (!s)
-            pz_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
-        if (s->val.type != PV_TEXTURE)
-            pz_fatal_at(P, &id, "wrong type: '%.*s' is not a texture", id.len, id.s);
         pz_next(P);
-        *tx = *(lz_texture *)s->val.ptr;
+        const pz_value *v = pz_ident_lookup(P, &id);
+        if (!v)
+            pz_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
+        if (v->type != PV_TEXTURE)
+            pz_fatal_at(P, &id, "wrong type: '%.*s' is not a texture", id.len, id.s);
+        *tx = *(lz_texture *)v->ptr;
     }
     for (;;) {
         pz_tok kw = *pz_next(P);
@@ -414,13 +414,13 @@ void pz_parse_interior_body(pz *P, lz_interior *in)
     const pz_tok *t = pz_peek(P);
     if (t->type == TK_IDENT) {
         pz_tok id = *t;
-        pz_sym *s = pz_lookup(P, id.s, id.len);
-        if (!s)
-            pz_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
-        if (s->val.type != PV_INTERIOR)
-            pz_fatal_at(P, &id, "wrong type: '%.*s' is not an interior", id.len, id.s);
         pz_next(P);
-        *in = *(lz_interior *)s->val.ptr;
+        const pz_value *v = pz_ident_lookup(P, &id);
+        if (!v)
+            pz_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
+        if (v->type != PV_INTERIOR)
+            pz_fatal_at(P, &id, "wrong type: '%.*s' is not an interior", id.len, id.s);
+        *in = *(lz_interior *)v->ptr;
     }
     for (;;) {
         pz_tok kw = *pz_next(P);

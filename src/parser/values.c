@@ -224,6 +224,46 @@ static pz_value parse_array(pz *P, const pz_tok *kw)
     return v;
 }
 
+/* ---- identifiers ---- */
+
+const pz_value *pz_ident_lookup(pz *P, const pz_tok *name)
+{
+    pz_sym *s = pz_lookup(P, name->s, name->len);
+    if (!s)
+        return NULL;
+    const pz_value *v = &s->val;
+    while (v->type == PV_ARRAY && pz_peek(P)->type == '[') {
+        const pz_array *a = v->ptr;
+        size_t idx = 0;
+        for (int d = 0; d < a->ndims; d++) {
+            pz_expect(P, '[', "for the array index");
+            pz_tok it = *pz_peek(P);
+            double f = pz_float(P);
+            pz_expect(P, ']', "after the array index");
+            if (!(f >= 0 && f < a->dims[d]))
+                pz_fatal_at(P, &it, "array index %g out of range 0..%d", f, a->dims[d] - 1);
+            idx = idx * (size_t)a->dims[d] + (size_t)f;
+        }
+        v = &a->elems[idx];
+        if (v->type == PV_NONE)
+            pz_fatal_at(P, name, "array element of '%.*s' used before it was set", name->len,
+                        name->s);
+    }
+    return v;
+}
+
+pz_vtype pz_ident_type(pz *P, const pz_tok *name)
+{
+    pz_sym *s = pz_lookup(P, name->s, name->len);
+    if (!s)
+        return PV_NONE;
+    if (s->val.type == PV_ARRAY) {
+        const pz_array *a = s->val.ptr;
+        return a->count && a->elems[0].type != PV_NONE ? a->elems[0].type : PV_NUM;
+    }
+    return s->val.type;
+}
+
 /* ---- rvalues ---- */
 
 static pz_value boxed(pz_vtype type, void *ptr)
