@@ -45,6 +45,29 @@ static int end_frame(pz *P, const pz_tok *t)
     return 1;
 }
 
+/*
+ * One macro argument.  A bare identifier is passed by reference, as in
+ * POV-Ray: #declare of the parameter inside the macro also changes the
+ * caller's identifier (which need not exist yet: output parameters).
+ */
+static pz_value macro_arg(pz *P, pz_sym **ref)
+{
+    const pz_tok *t = pz_peek(P);
+    if (t->type == TK_IDENT) {
+        pz_tok id = *pz_next(P);
+        int next = pz_peek(P)->type;
+        if (next == ',' || next == ')') {
+            pz_sym *s = pz_lookup(P, id.s, id.len);
+            if (!s)
+                s = pz_define(P, id.s, id.len, 1); /* undefined until the macro declares it */
+            *ref = s;
+            return s->val;
+        }
+        pz_push_token(P, &id);
+    }
+    return pz_rvalue(P);
+}
+
 void pz_call_macro(pz *P, const pz_tok *name, pz_macro *m);
 
 /*
@@ -529,13 +552,17 @@ static void dir_macro(pz *P, const pz_tok *d)
 void pz_call_macro(pz *P, const pz_tok *name, pz_macro *m)
 {
     pz_value args[32];
+    pz_sym *refs[32];
     int n = 0;
     pz_expect(P, '(', "to call the macro");
     if (!pz_accept(P, ')')) {
         for (;;) {
-            pz_value v = pz_rvalue(P);
-            if (n < 32)
+            pz_sym *ref = NULL;
+            pz_value v = macro_arg(P, &ref);
+            if (n < 32) {
                 args[n] = v;
+                refs[n] = ref;
+            }
             n++;
             const pz_tok *t = pz_next(P);
             if (t->type == ')')
@@ -555,6 +582,7 @@ void pz_call_macro(pz *P, const pz_tok *name, pz_macro *m)
     for (int i = 0; i < n; i++) {
         pz_sym *s = pz_define(P, m->params[i], m->paramlens[i], 1);
         s->val = args[i];
+        s->ref = refs[i];
     }
     pz_push_frame(P, m->src, m->body, m->line, m->line_start, FR_MACRO);
     P->frames[P->nframes - 1].scope_base = P->nscopes - 1;
@@ -674,6 +702,13 @@ static void dir_declare(pz *P, const pz_tok *d, int local)
     P->hold_frame = frame;
     pz_accept(P, ';');
     P->hold_frame = save;
+    if (!slot && !local) {
+        pz_sym *s = pz_lookup(P, name.s, name.len);
+        if (s && s->ref) { /* a by-reference macro parameter (see macro_arg) */
+            s->val = v;
+            slot = &s->ref->val;
+        }
+    }
     if (!slot) {
         pz_sym *s = pz_define(P, name.s, name.len, local);
         slot = &s->val;

@@ -454,8 +454,12 @@ static pz_value unary(pz *P)
 {
     const pz_tok *t = pz_peek(P);
     if (t->type == '-' || t->type == '+' || t->type == '!') {
+        if (P->depth > 400)
+            pz_fatal_at(P, t, "expression nested too deeply");
         int op = pz_next(P)->type;
+        P->depth++;
         pz_value v = unary(P);
+        P->depth--;
         for (int i = 0; i < v.n; i++)
             v.v[i] = op == '-' ? -v.v[i] : op == '!' ? (v.v[i] == 0) : v.v[i];
         return v;
@@ -565,9 +569,12 @@ static pz_value parse_cond(pz *P)
     pz_next(P);
     if (c.n != 1)
         pz_fatal_at(P, &at, "the condition of '?:' must be a float");
+    if (++P->depth > 400)
+        pz_fatal_at(P, &at, "expression nested too deeply");
     pz_value a = parse_cond(P);
     pz_expect(P, ':', "in '?:'");
     pz_value b = parse_cond(P);
+    P->depth--;
     return c.v[0] != 0 ? a : b;
 }
 

@@ -418,7 +418,14 @@ static int parse_shape_params(pz *P, pz_obj *ob, const pz_tok *kw)
         o->shape = LZ_SHAPE_SPHERE;
         o->u.sphere.centre = pz_vector(P);
         sep(P);
-        o->u.sphere.radius = pz_float(P);
+        {
+            pz_tok at = *pz_peek(P);
+            o->u.sphere.radius = pz_float(P);
+            /* POV-Ray accepts a negative radius (it uses r squared); say so */
+            if (o->u.sphere.radius < 0)
+                pz_warn_at(P, &at, LUZ_SEVERITY_WARNING, "negative sphere radius %g (POV-Ray renders "
+                           "it like its absolute value)", o->u.sphere.radius);
+        }
         return 1;
     case KW_plane: {
         o->shape = LZ_SHAPE_PLANE;

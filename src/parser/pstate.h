@@ -117,6 +117,7 @@ typedef struct pz_sym {
     const char *name;
     int len;
     pz_value val;
+    struct pz_sym *ref; /* macro parameter passed as a bare identifier: the caller's */
 } pz_sym;
 
 #define PZ_SCOPE_BUCKETS 128

@@ -101,11 +101,16 @@ TEST(parser_macros)
                  "Ball(Add(2, 3))\n"                 /* 5 */
                  "sphere { 0, Fact(5) }\n"           /* 120 */
                  "#declare Tmp = 7;\n"
-                 "sphere { 0, Loc(4) + Tmp }\n");    /* 8 + 7: the macro's Tmp is local */
+                 "sphere { 0, Loc(4) + Tmp }\n"     /* 8 + 7: the macro's Tmp is local */
+                 "#macro Inc(V) #declare V = V + 1; #end\n"
+                 "#macro Set(Out) #declare Out = 5; #end\n"
+                 "#declare C = 1; Inc(C) Inc(C)\n"
+                 "Set(New)\n"
+                 "sphere { 0, C } sphere { 0, New }\n"); /* by reference: 3 and 5 */
     PT_OK(&r);
-    double want[] = { 3, 5, 120, 15 };
-    CHECK_EQ(r.s->nobjects, 4);
-    for (int i = 0; i < 4; i++)
+    double want[] = { 3, 5, 120, 15, 3, 5 };
+    CHECK_EQ(r.s->nobjects, 6);
+    for (int i = 0; i < 6; i++)
         CHECK_NEAR(pt_radius(&r, (size_t)i), want[i], 0);
     pt_free(&r);
 }

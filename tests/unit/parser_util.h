@@ -13,7 +13,7 @@ typedef struct pt_result {
     lz_scene *s;
     lz_diag_list d;
     luz_status st;
-    char first[1024]; /* first error, formatted "file:line:col: error: ..." */
+    char first[1200]; /* first error, formatted "file:line:col: error: ..." */
     char all[8192];   /* every diagnostic, one a line */
 } pt_result;
 
