@@ -65,13 +65,6 @@ static void need_num(pz *P, const pz_value *v, const pz_tok *at)
 
 static int ftoi(double f) { return f > 2e9 ? 2000000000 : f < -2e9 ? -2000000000 : (int)f; }
 
-int pz_float_int(pz *P, const pz_tok *t, double f)
-{
-    (void)P;
-    (void)t;
-    return ftoi(f);
-}
-
 /* ---- function arguments ---- */
 
 static int args(pz *P, pz_value *out, int max, const char *fname)

@@ -220,17 +220,39 @@ static lz_texture *target_texture(pz *P, pz_obj *ob, const pz_tok *kw)
     return *slot;
 }
 
+static int texture_opaque(const lz_texture *t)
+{
+    int n = t->pigment.kind == LZ_PIGMENT_CHECKER ? 2 : 1;
+    for (int i = 0; i < n; i++)
+        if (t->pigment.colour[i].f != 0 || t->pigment.colour[i].t != 0)
+            return 0;
+    return 1;
+}
+
+/*
+ * A texture given to an object that already has one.  POV-Ray layers the
+ * new one on top; luz has no layered textures, but under an opaque top
+ * layer POV-Ray sees nothing of the layers below (their weight is the top
+ * layer's transmission, 0), so replacing the old texture is exact then.
+ */
+static void set_texture(pz *P, lz_texture **slot, const pz_tok *kw)
+{
+    pz_tok at = *pz_peek(P);
+    lz_texture *t = pz_texture_block(P);
+    if (*slot && !texture_opaque(t))
+        pz_fatal_at(P, &at, "layered textures (a second, transparent texture on one object) are "
+                            "not supported by luz");
+    (void)kw;
+    *slot = t;
+}
+
 static void material(pz *P, pz_obj *ob, const pz_tok *kw)
 {
     pz_tok open = *pz_expect(P, '{', "after 'material'");
     for (;;) {
         pz_tok t = *pz_next(P);
         if (t.type == TK_KW && t.kw == KW_texture) {
-            lz_texture **slot = texture_slot(ob);
-            if (*slot)
-                pz_fatal_at(P, &t, "layered textures (a second texture on one object) are not "
-                                   "supported by luz");
-            *slot = pz_texture_block(P);
+            set_texture(P, texture_slot(ob), &t);
         } else if (t.type == TK_KW && t.kw == KW_interior) {
             lz_interior **slot = ob->kind == PO_GROUP ? &ob->interior : &ob->o.interior;
             *slot = pz_interior_block(P);
@@ -291,13 +313,9 @@ static int object_mod(pz *P, pz_obj *ob, const pz_tok *kw)
         ob->o.u.cone.open = 1;
         return 1;
     case KW_texture: {
-        lz_texture **slot = texture_slot(ob);
         if (ob->kind == PO_LIGHT)
             pz_fatal_at(P, kw, "'texture' cannot be used on a light_source");
-        if (*slot)
-            pz_fatal_at(P, kw, "layered textures (a second texture on one object) are not "
-                               "supported by luz");
-        *slot = pz_texture_block(P);
+        set_texture(P, texture_slot(ob), kw);
         return 1;
     }
     case KW_pigment: pz_pigment_block(P, &target_texture(P, ob, kw)->pigment); return 1;

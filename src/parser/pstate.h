@@ -251,7 +251,6 @@ int pz_skip_to(pz *P, const pz_tok *opened, const char *what, int stop_at_else);
 /* Fast path for mesh2 lists: parses "<n, n, n>" of plain number literals straight
  * from the buffer; returns the count of components read (0: not that simple). */
 int pz_fast_vector(pz *P, double *out, int maxn);
-int pz_fast_number(pz *P, double *out);
 int pz_fast_comma(pz *P);
 
 /* ---- directive.c: the token stream the grammar reads ---- */
@@ -268,7 +267,6 @@ void pz_close(pz *P, const pz_tok *open, const char *what);
 /* Skips a balanced { ... } block after an unsupported keyword (the '{' is next). */
 void pz_skip_block(pz *P);
 void pz_unsupported(pz *P, const pz_tok *t);
-void pz_finish_checks(pz *P);
 
 /* ---- expr.c ---- */
 double pz_float(pz *P);
@@ -286,7 +284,6 @@ char *pz_string(pz *P);
 int pz_starts_float(pz *P);          /* next token can start a numeric expression */
 int pz_starts_colour(pz *P);
 lz_colour pz_colour_of(const pz_value *v);
-int pz_float_int(pz *P, const pz_tok *t, double f);
 
 /* ---- texture.c ---- */
 void pz_parse_pigment_body(pz *P, lz_pigment *pg);

@@ -538,28 +538,6 @@ fail:
     return 0;
 }
 
-int pz_fast_number(pz *P, double *out)
-{
-    if (P->nback)
-        return 0;
-    pz_frame *f = &P->frames[P->nframes - 1];
-    const char *save = f->p, *save_ls = f->line_start;
-    int save_line = f->line;
-    const char *p = fast_ws(f, f->p), *e = f->end;
-    p = fast_num(p, e, out);
-    if (p) {
-        const char *q = fast_ws(f, p);
-        if (q < e && (*q == ',' || *q == '}' || *q == '<')) {
-            f->p = p;
-            return 1;
-        }
-    }
-    f->p = save;
-    f->line = save_line;
-    f->line_start = save_ls;
-    return 0;
-}
-
 int pz_fast_comma(pz *P)
 {
     if (P->nback)

@@ -121,8 +121,8 @@ TEST(parser_error_unsupported)
     EXPECT_ERROR("light_source { 0, 1 looks_like { sphere { 0, 1 } } }", "t.pov:1:21: error: 'looks_like' is not supported by luz");
     EXPECT_ERROR("global_settings { radiosity { } }", "t.pov:1:19: error: 'radiosity' is not supported by luz");
     EXPECT_ERROR("torus { 1, 0.5 }", "t.pov:1:1: error: 'torus' is not supported by luz");
-    EXPECT_ERROR("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }",
-                 "t.pov:1:45: error: layered textures");
+    EXPECT_ERROR("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbt 0.5 } } }",
+                 "t.pov:1:53: error: layered textures");
 
     /* recoverable errors are all reported */
     pt_result r;

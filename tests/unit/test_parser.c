@@ -426,6 +426,14 @@ TEST(parser_object_instances)
     CHECK_NEAR(q.x, 2, 0); /* the first instance is unaffected by the second */
     CHECK_NEAR(r.s->lights[0].pos.x, 2, 0);
     pt_free(&r);
+
+    /* an opaque texture over an existing one replaces it (POV-Ray's top layer hides the rest) */
+    pt_parse(&r, "#declare S = sphere { 0, 1 texture { pigment { rgbt 0.5 } } }\n"
+                 "object { S texture { pigment { rgb <0, 1, 0> } } }\n");
+    PT_OK(&r);
+    CHECK_NEAR(r.s->objects[0]->texture->pigment.colour[0].g, 1, 0);
+    CHECK_NEAR(r.s->objects[0]->texture->pigment.colour[0].t, 0, 0);
+    pt_free(&r);
 }
 
 /* ---- meshes ---- */
