@@ -668,6 +668,14 @@ static void dir_declare(pz *P, const pz_tok *d, int local)
     P->no_expand = 1;
     pz_tok name = *pz_next(P);
     P->no_expand = 0;
+    if (name.type == TK_KW && name.kw == KW_deprecated) {
+        /* #declare deprecated [once] "message" Name = ...: luz does not warn on use */
+        pz_accept_kw(P, KW_once);
+        pz_string(P);
+        P->no_expand = 1;
+        name = *pz_next(P);
+        P->no_expand = 0;
+    }
     if (name.type == TK_KW) {
         pz_fatal_at(P, &name, "'%.*s' is a keyword and cannot be declared", name.len, name.s);
     } else if (name.type != TK_IDENT) {

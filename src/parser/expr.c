@@ -12,6 +12,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -205,6 +206,28 @@ static pz_value float_func(pz *P, const pz_tok *f)
     case KW_bitwise_and: f_float(P, f, 2, 2, a); return num1(ftoi(a[0]) & ftoi(a[1]));
     case KW_bitwise_or: f_float(P, f, 2, 2, a); return num1(ftoi(a[0]) | ftoi(a[1]));
     case KW_bitwise_xor: f_float(P, f, 2, 2, a); return num1(ftoi(a[0]) ^ ftoi(a[1]));
+    case KW_seed: { /* a new random stream; its number is the value (POV-Ray 3.7) */
+        f_float(P, f, 1, 1, a);
+        if (P->nstreams == P->capstreams) {
+            int ncap = P->capstreams ? P->capstreams * 2 : 8;
+            uint32_t *n = pz_alloc(P, (size_t)ncap * sizeof *n);
+            if (P->nstreams)
+                memcpy(n, P->streams, (size_t)P->nstreams * sizeof *n);
+            P->streams = n;
+            P->capstreams = ncap;
+        }
+        P->streams[P->nstreams] = (uint32_t)(int32_t)ftoi(a[0]);
+        return num1(P->nstreams++);
+    }
+    case KW_rand: {
+        /* POV-Ray's stream generator: x = x * 1812433253 + 12345 (mod 2^32), x / (2^32 - 1) */
+        f_float(P, f, 1, 1, a);
+        int i = ftoi(a[0]);
+        if (i < 0 || i >= P->nstreams)
+            pz_fatal_at(P, f, "rand(): %d is not a random stream from seed()", i);
+        P->streams[i] = P->streams[i] * 1812433253u + 12345u;
+        return num1((double)P->streams[i] / 4294967295.0);
+    }
     case KW_min:
     case KW_max: {
         int n = (int)f_float(P, f, 1, 8, a);
@@ -420,7 +443,7 @@ static pz_value primary(pz *P)
         case KW_tan: case KW_cosh: case KW_sinh: case KW_tanh: case KW_degrees: case KW_radians:
         case KW_exp: case KW_ln: case KW_log: case KW_sqrt: case KW_pow: case KW_int: case KW_mod:
         case KW_div: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor: case KW_min:
-        case KW_max:
+        case KW_max: case KW_seed: case KW_rand:
             v = float_func(P, &t);
             break;
         case KW_UNSUPPORTED:
@@ -633,7 +656,10 @@ int pz_starts_float(pz *P)
         case KW_atan2: case KW_ceil: case KW_floor: case KW_cos: case KW_sin: case KW_tan:
         case KW_degrees: case KW_radians: case KW_exp: case KW_ln: case KW_log: case KW_sqrt:
         case KW_pow: case KW_int: case KW_mod: case KW_div: case KW_min: case KW_max:
-        case KW_dimension_size: case KW_dimensions: case KW_defined:
+        case KW_dimension_size: case KW_dimensions: case KW_defined: case KW_seed: case KW_rand:
+        case KW_vnormalize: case KW_vcross: case KW_vrotate: case KW_vaxis_rotate: case KW_acosh:
+        case KW_asinh: case KW_atanh: case KW_cosh: case KW_sinh: case KW_tanh:
+        case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor: case KW_file_exists:
             return 1;
         default: return 0;
         }

@@ -19,6 +19,7 @@
 
 #include <setjmp.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "parser/keywords.h"
 #include "parser/parser.h"
@@ -202,6 +203,8 @@ typedef struct pz {
     int depth;         /* grammar recursion depth, against stack overflow */
 
     double version;
+    uint32_t *streams;  /* seed() / rand() streams */
+    int nstreams, capstreams;
     int camera_seen;
     kw_table kwt;
 } pz;

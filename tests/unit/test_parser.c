@@ -613,3 +613,22 @@ TEST(parser_povray_includes)
     CHECK_NEAR(pt_radius(&r, 4), 1, 1e-12); /* HSL hue 240 = blue */
     pt_free(&r);
 }
+
+TEST(parser_seed_rand)
+{
+    /* POV-Ray 3.7's streams: seed() returns the stream number; rand() steps
+     * x = x * 1812433253 + 12345 (mod 2^32) and returns x / (2^32 - 1). */
+    pt_result r;
+    pt_parse(&r, "#declare A = seed(0);\n#declare B = seed(1);\n"
+                 "sphere { 0, B } sphere { 0, rand(A) } sphere { 0, rand(B) } sphere { 0, rand(A) }\n"
+                 "#declare deprecated once \"old\" Old = 2;\nsphere { 0, Old }\n");
+    PT_OK(&r);
+    CHECK_NEAR(pt_radius(&r, 0), 1, 0);
+    CHECK_NEAR(pt_radius(&r, 1), 12345.0 / 4294967295.0, 1e-18);
+    CHECK_NEAR(pt_radius(&r, 2), 1812445598.0 / 4294967295.0, 1e-15);
+    /* second step of stream 0: 12345 * 1812433253 + 12345 mod 2^32 */
+    unsigned long long x = (12345ull * 1812433253ull + 12345ull) & 0xFFFFFFFFull;
+    CHECK_NEAR(pt_radius(&r, 3), (double)x / 4294967295.0, 1e-15);
+    CHECK_NEAR(pt_radius(&r, 4), 2, 0);
+    pt_free(&r);
+}
