@@ -16,66 +16,82 @@
  * and are reported as depth / len, the world parameter.  Caps (unless open)
  * are the planes z = 1 and z = dist, hit when x^2 + y^2 <= 1 resp. dist^2.
  *
- * We do not build the unit-space matrix: with the axis w, the end point O,
- * the radius R and the length H, a point's unit coordinates are
- * z = (P - O).w / H and (x, y) = the part of P - O across w, divided by R,
- * which we keep as a 3-vector (its squared length is x^2 + y^2).  The frame
- * costs one square root per ray; nothing is cached in the object.
+ * We do not build the unit-space matrix: with O the point at unit z = 0
+ * and w the vector from there to unit z = 1, a point's unit coordinates are
+ * z = (P - O).w / |w|^2 and (x, y) = the part of P - O across w, divided by
+ * the radius, kept as a 3-vector (its squared length is x^2 + y^2).  The
+ * frame needs no square root; nothing is cached in the object.
  */
 #include "geom/shapes.h"
 
 typedef struct cone_frame {
-    lz_vec3 o;   /* unit-space origin: the cylinder's first end, the cone's apex */
-    lz_vec3 w;   /* unit axis, towards unit z = 1 */
-    double R, H; /* unit x,y scale (radius) and z scale (length) */
-    double dist; /* cone: unit z of the narrow end; cylinder 0 */
+    lz_vec3 o;     /* unit-space origin: the cylinder's first end, the cone's apex */
+    lz_vec3 w;     /* from unit z = 0 to unit z = 1 (the axis times the unit length) */
+    double inv_w2; /* 1 / |w|^2 */
+    double inv_r;  /* 1 / radius (the unit x, y scale) */
+    double dist;   /* cone: unit z of the narrow end; cylinder 0 */
     int cyl;
 } cone_frame;
 
-/* POV-Ray's Compute_Cone_Data / Compute_Cylinder_Data; returns 0 if degenerate. */
+/*
+ * POV-Ray's Compute_Cone_Data / Compute_Cylinder_Data without square roots;
+ * returns 0 if degenerate.  POV's cone numbers, for an axis of length len
+ * from the narrow end (radius rb) to the wide end (ra): the apex lies
+ * tmpf = rb len / (ra - rb) before the narrow end, the unit length is
+ * tlen = tmpf + len = len ra / (ra - rb), dist = tmpf / tlen = rb / ra, and
+ * its "really a cylinder" test (ra - rb) len / tlen < 1e-10 reads
+ * (ra - rb)^2 / ra < 1e-10.
+ */
 static int frame_of(const lz_object *o, cone_frame *f)
 {
     lz_vec3 base = o->u.cone.a, apex = o->u.cone.b;
     double rb = o->u.cone.ra, ra = o->u.cone.rb; /* ra: radius at apex */
     lz_vec3 axis = v3_sub(apex, base);
-    double len = v3_len(axis);
-    if (!(len >= LZ_EPSILON))
+    double len2 = v3_dot(axis, axis);
+    if (!(len2 >= LZ_EPSILON * LZ_EPSILON))
         return 0;
-    axis = v3_scale(axis, 1.0 / len);
-    if (fabs(ra - rb) < LZ_EPSILON) {
-        f->o = base, f->w = axis, f->R = ra, f->H = len, f->dist = 0.0, f->cyl = 1;
-        return ra > 0.0;
-    }
-    if (ra < rb) { /* the wider end on top */
+    f->cyl = fabs(ra - rb) < LZ_EPSILON;
+    if (!f->cyl && ra < rb) { /* the wider end on top */
         lz_vec3 tv = base;
         double tr = rb;
         base = apex, apex = tv;
         rb = ra, ra = tr;
         axis = v3_neg(axis);
     }
-    double tmpf = rb * len / (ra - rb);
-    double tlen = tmpf + len;
-    if ((ra - rb) * len / tlen < LZ_EPSILON) {
-        f->o = base, f->w = axis, f->R = ra, f->H = len, f->dist = 0.0, f->cyl = 1;
-        return ra > 0.0;
+    if (!f->cyl && (ra - rb) * (ra - rb) / ra < LZ_EPSILON)
+        f->cyl = 1;
+    if (!(ra > 0.0))
+        return 0;
+    f->inv_r = 1.0 / ra;
+    if (f->cyl) {
+        f->o = base;
+        f->w = axis;
+        f->inv_w2 = 1.0 / len2;
+        f->dist = 0.0;
+        return 1;
     }
-    f->o = v3_sub(base, v3_scale(axis, tmpf));
-    f->w = axis;
-    f->R = ra;
-    f->H = tlen;
-    f->dist = tmpf / tlen;
-    f->cyl = 0;
+    double k = ra / (ra - rb); /* tlen / len */
+    f->w = v3_scale(axis, k);
+    f->o = v3_sub(apex, f->w);
+    f->inv_w2 = 1.0 / (len2 * k * k);
+    f->dist = rb / ra;
     return 1;
 }
 
 /* Unit-space z and across-axis part (a 3-vector) of an object-space offset. */
 static void to_unit(const cone_frame *f, lz_vec3 rel, double *z, lz_vec3 *xy)
 {
-    double a = v3_dot(rel, f->w);
-    *z = a / f->H;
-    *xy = v3_scale(v3_madd(rel, f->w, -a), 1.0 / f->R);
+    double a = v3_dot(rel, f->w) * f->inv_w2;
+    *z = a;
+    *xy = v3_scale(v3_madd(rel, f->w, -a), f->inv_r);
 }
 
+/*
+ * The roots are solved for the unit-space image of the ray as it comes
+ * (not normalised), so they are world parameters at once; POV's tests on
+ * the normalised direction become tests against len = |D_unit|: a depth
+ * t len > 1e-9, a_norm = a / len^2 > 1e-10, |dz| / len > 1e-10.
+ */
 void lz_cone_roots(const lz_object *o, const lz_ray *r, lz_roots *out)
 {
     cone_frame f;
@@ -87,68 +103,53 @@ void lz_cone_roots(const lz_object *o, const lz_ray *r, lz_roots *out)
     lz_vec3 p, d;
     to_unit(&f, v3_sub(l.o, f.o), &pz, &p);
     to_unit(&f, l.d, &dz, &d);
-    double len = sqrt(v3_dot(d, d) + dz * dz);
-    if (!(len > 0.0))
+    double len2 = v3_dot(d, d) + dz * dz;
+    if (!(len2 > 0.0))
         return;
-    d = v3_scale(d, 1.0 / len);
-    dz /= len;
+    double len = sqrt(len2);
+    const double tlo = LZ_CONE_TOL / len, thi = LZ_MAX_DISTANCE / len;
+    double zlo = f.cyl ? 0.0 : f.dist;
 
     double a, b, c, disc, t1, t2, z;
     if (f.cyl) {
         a = v3_dot(d, d);
-        if (a > LZ_EPSILON) {
-            b = v3_dot(p, d);
-            c = v3_dot(p, p) - 1.0;
-            disc = b * b - a * c;
-            if (disc >= 0.0) {
-                disc = sqrt(disc);
-                t1 = (-b + disc) / a;
-                t2 = (-b - disc) / a;
-                z = pz + t1 * dz;
-                if (t1 > LZ_CONE_TOL && t1 < LZ_MAX_DISTANCE && z >= 0.0 && z <= 1.0)
-                    lz_roots_push(out, t1 / len, LZ_CONE_SIDE);
-                z = pz + t2 * dz;
-                if (t2 > LZ_CONE_TOL && t2 < LZ_MAX_DISTANCE && z >= 0.0 && z <= 1.0)
-                    lz_roots_push(out, t2 / len, LZ_CONE_SIDE);
-            }
-        }
+        b = v3_dot(p, d);
+        c = v3_dot(p, p) - 1.0;
     } else {
         a = v3_dot(d, d) - dz * dz;
         b = v3_dot(d, p) - dz * pz;
         c = v3_dot(p, p) - pz * pz;
-        if (fabs(a) < LZ_EPSILON) {
-            if (fabs(b) > LZ_EPSILON) { /* the ray is parallel to a generator: one root */
-                t1 = -0.5 * c / b;
-                z = pz + t1 * dz;
-                if (t1 > LZ_CONE_TOL && t1 < LZ_MAX_DISTANCE && z >= f.dist && z <= 1.0)
-                    lz_roots_push(out, t1 / len, LZ_CONE_SIDE);
-            }
-        } else {
-            disc = b * b - a * c;
-            if (disc >= 0.0) {
-                disc = sqrt(disc);
-                t1 = (-b - disc) / a;
-                t2 = (-b + disc) / a;
-                z = pz + t1 * dz;
-                if (t1 > LZ_CONE_TOL && t1 < LZ_MAX_DISTANCE && z >= f.dist && z <= 1.0)
-                    lz_roots_push(out, t1 / len, LZ_CONE_SIDE);
-                z = pz + t2 * dz;
-                if (t2 > LZ_CONE_TOL && t2 < LZ_MAX_DISTANCE && z >= f.dist && z <= 1.0)
-                    lz_roots_push(out, t2 / len, LZ_CONE_SIDE);
-            }
+    }
+    if (f.cyl ? a > LZ_EPSILON * len2 : !(fabs(a) < LZ_EPSILON * len2)) {
+        disc = b * b - a * c;
+        if (disc >= 0.0) {
+            disc = sqrt(disc);
+            t1 = (-b - disc) / a;
+            t2 = (-b + disc) / a;
+            z = pz + t1 * dz;
+            if (t1 > tlo && t1 < thi && z >= zlo && z <= 1.0)
+                lz_roots_push(out, t1, LZ_CONE_SIDE);
+            z = pz + t2 * dz;
+            if (t2 > tlo && t2 < thi && z >= zlo && z <= 1.0)
+                lz_roots_push(out, t2, LZ_CONE_SIDE);
         }
+    } else if (!f.cyl && fabs(b) > LZ_EPSILON * len) {
+        /* A cone ray parallel to a generator: one root. */
+        t1 = -0.5 * c / b;
+        z = pz + t1 * dz;
+        if (t1 > tlo && t1 < thi && z >= zlo && z <= 1.0)
+            lz_roots_push(out, t1, LZ_CONE_SIDE);
     }
 
-    if (!o->u.cone.open && fabs(dz) > LZ_EPSILON) {
+    if (!o->u.cone.open && fabs(dz) > LZ_EPSILON * len) {
         double t = (1.0 - pz) / dz;
         lz_vec3 q = v3_madd(p, d, t);
-        if (v3_dot(q, q) <= 1.0 && t > LZ_CONE_TOL && t < LZ_MAX_DISTANCE)
-            lz_roots_push(out, t / len, LZ_CONE_CAP);
+        if (v3_dot(q, q) <= 1.0 && t > tlo && t < thi)
+            lz_roots_push(out, t, LZ_CONE_CAP);
         t = (f.dist - pz) / dz;
         q = v3_madd(p, d, t);
-        if (v3_dot(q, q) <= (f.cyl ? 1.0 : f.dist * f.dist) && t > LZ_CONE_TOL &&
-            t < LZ_MAX_DISTANCE)
-            lz_roots_push(out, t / len, LZ_CONE_BASE);
+        if (v3_dot(q, q) <= (f.cyl ? 1.0 : f.dist * f.dist) && t > tlo && t < thi)
+            lz_roots_push(out, t, LZ_CONE_BASE);
     }
 }
 
@@ -156,7 +157,7 @@ void lz_cone_roots(const lz_object *o, const lz_ray *r, lz_roots *out)
  * Unit-space normals: side (x, y, 0) for a cylinder, (x, y, -z) for a cone,
  * caps +-z.  The unit -> object map is [R u, R v, H w] plus O, so its inverse
  * transpose takes (x, y, nz) to (across part)/R + w nz/H, i.e.
- * across_object/R^2 + w nz/H.
+ * across_object/R^2 + w nz/H.  (Here w is the unit-z vector, of length H.)
  */
 lz_vec3 lz_cone_normal(const lz_object *o, int part, lz_vec3 p)
 {
@@ -169,12 +170,13 @@ lz_vec3 lz_cone_normal(const lz_object *o, int part, lz_vec3 p)
     } else if (part == LZ_CONE_BASE) {
         n = v3_neg(f.w);
     } else {
-        lz_vec3 rel = v3_sub(o->has_xform ? lz_obj_point(o, p) : p, f.o);
-        double a = v3_dot(rel, f.w);
-        lz_vec3 across = v3_madd(rel, f.w, -a);
-        n = v3_scale(across, 1.0 / (f.R * f.R));
+        double z;
+        lz_vec3 xy;
+        to_unit(&f, v3_sub(o->has_xform ? lz_obj_point(o, p) : p, f.o), &z, &xy);
+        /* across/R^2 = xy/R; w nz / H = w nz / |w|^2 with nz = -z (cone), 0 (cylinder). */
+        n = v3_scale(xy, f.inv_r);
         if (!f.cyl)
-            n = v3_madd(n, f.w, -(a / f.H) / f.H);
+            n = v3_madd(n, f.w, -z * f.inv_w2);
     }
     return lz_obj_normal_to_world(o, n);
 }

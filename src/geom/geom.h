@@ -30,7 +30,14 @@ typedef struct lz_crossing {
 
 lz_bbox lz_geom_bounds(const lz_object *o);
 
-/* Nearest hit with tmin < t < tmax (and t <= LZ_MAX_DISTANCE); fills *hit, returns 1, else 0. */
+/*
+ * Nearest hit with tmin < t < tmax; fills *hit, returns 1, else 0.  Hits
+ * beyond LZ_MAX_DISTANCE are dropped the way POV-Ray drops them: by each
+ * shape in its own space (boxes have no such limit in POV-Ray), so pass
+ * tmax = HUGE_VAL when nothing else bounds the ray.  For triangles and
+ * meshes hit->u, v are the barycentric weights of vertices 1 and 2; for
+ * boxes, cones and cylinders hit->prim is the face or part hit.
+ */
 int lz_geom_intersect(const lz_object *o, const lz_ray *r, double tmin, double tmax, lz_hit *hit);
 
 /* All crossings with tmin < t < tmax, sorted by t; returns how many (at most cap written). */
