@@ -15,6 +15,13 @@
  * direction is not renormalised).  The edge functions give the barycentric
  * weights for free, so the hit's u, v (weights of p[1], p[2]) are filled at
  * once.  Triangles have no inside, inverse or not (Triangle::Inside).
+ *
+ * smooth_triangle: POV-Ray sets DEGENERATE_FLAG, and the triangle is never
+ * hit (Parse_Smooth_Triangle warns "Degenerate triangle"), unless the three
+ * vertex normals lie strictly on the same side of the plane.  The shading
+ * normal is normalize(sum of barycentric weight * vertex normal); with a
+ * transform each vertex normal is first taken to world space and
+ * normalised (POV's Scale / Rotate of a smooth triangle).
  */
 #include "geom/shapes.h"
 
@@ -28,6 +35,14 @@ int lz_triangle_intersect(const lz_object *o, const lz_ray *r, double tmin, doub
     if (nlen == 0.0)
         return 0; /* degenerate: POV drops it */
     lz_vec3 n = v3_scale(nn, 1.0 / nlen);
+    if (o->u.tri.smooth) {
+        /* POV marks a smooth triangle degenerate (and never hits it) unless its
+           vertex normals all lie strictly on one side of its plane. */
+        double a = v3_dot(n, o->u.tri.n[0]), b = v3_dot(n, o->u.tri.n[1]);
+        double c = v3_dot(n, o->u.tri.n[2]);
+        if (!((a < 0.0 && b < 0.0 && c < 0.0) || (a > 0.0 && b > 0.0 && c > 0.0)))
+            return 0;
+    }
     double nd = v3_dot(n, l.d);
     if (fabs(nd) < LZ_EPSILON)
         return 0;

@@ -817,6 +817,23 @@ TEST(geom_smooth_triangle_normal)
     CHECK_V3(n, -0.19875685341551338, 0.19875685341551338, -0.9596829822606673, 1e-12);
 }
 
+TEST(geom_smooth_triangle_inconsistent_normals_never_hit)
+{
+    /* One vertex normal across the plane (n.z of opposite sign): POV's
+       DEGENERATE_FLAG, no hits.  A normal in the plane (dot 0) counts too. */
+    lz_object t = triangle(v3(0, 0, 0), v3(1, 0, 0), v3(0, 1, 0));
+    t.u.tri.smooth = 1;
+    t.u.tri.n[0] = v3(0, 0, -1);
+    t.u.tri.n[1] = v3(0, 0, -1);
+    t.u.tri.n[2] = v3(0, 0, 1);
+    CHECK(misses(&t, ray(0.25, 0.25, -1, 0, 0, 1)));
+    t.u.tri.n[2] = v3(1, 0, 0);
+    CHECK(misses(&t, ray(0.25, 0.25, -1, 0, 0, 1)));
+    /* All on the other side of the geometric normal is fine. */
+    t.u.tri.n[0] = t.u.tri.n[1] = t.u.tri.n[2] = v3(0, 0, 1);
+    CHECK(!misses(&t, ray(0.25, 0.25, -1, 0, 0, 1)));
+}
+
 TEST(geom_triangle_no_inside)
 {
     lz_object t = triangle(v3(0, 0, 0), v3(1, 0, 0), v3(0, 1, 0));
