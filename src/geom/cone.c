@@ -5,8 +5,8 @@
  *
  * POV-Ray solves both in a unit space (cones.cpp; povray-semantics.md
  * section 9):
- *   - cylinder: x^2 + y^2 = 1 for 0 <= z <= 1, the axis from the first end
- *     (z = 0) to the second (z = 1), scaled by radius and length;
+ *   - cylinder: x^2 + y^2 = 1 for 0 <= z <= 1, the axis from the second
+ *     end written (z = 0) to the first (z = 1), scaled by radius and length;
  *   - cone: x^2 + y^2 = z^2 for dist <= z <= 1, the apex (radius 0) at the
  *     origin, the wider end at z = 1, scaled by the wider radius and by the
  *     apex-to-wide-end length.
@@ -25,7 +25,7 @@
 #include "geom/shapes.h"
 
 typedef struct cone_frame {
-    lz_vec3 o;     /* unit-space origin: the cylinder's first end, the cone's apex */
+    lz_vec3 o;     /* unit z = 0: the cylinder's base end, the cone's (virtual) tip */
     lz_vec3 w;     /* from unit z = 0 to unit z = 1 (the axis times the unit length) */
     double inv_w2; /* 1 / |w|^2 */
     double inv_r;  /* 1 / radius (the unit x, y scale) */
@@ -44,8 +44,10 @@ typedef struct cone_frame {
  */
 static int frame_of(const lz_object *o, cone_frame *f)
 {
-    lz_vec3 base = o->u.cone.a, apex = o->u.cone.b;
-    double rb = o->u.cone.ra, ra = o->u.cone.rb; /* ra: radius at apex */
+    /* POV parses cone { apex, apex_radius, base, base_radius } and
+       cylinder { apex, base, radius }: unit z runs from base to apex. */
+    lz_vec3 apex = o->u.cone.a, base = o->u.cone.b;
+    double ra = o->u.cone.ra, rb = o->u.cone.rb;
     lz_vec3 axis = v3_sub(apex, base);
     double len2 = v3_dot(axis, axis);
     if (!(len2 >= LZ_EPSILON * LZ_EPSILON))
