@@ -228,6 +228,9 @@ TEST(geom_ellipsoid)
     double r2 = sqrt(2.0);
     CHECK_HIT(&s, ray(r2, 5, 0, 0, -1, 0), 5 - 1 / r2, v3(r2, 1 / r2, 0),
               v3(0.4472135954999579, 0.8944271909999159, 0));
+    /* Starting on its surface: the far side, 4 away; outward: nothing. */
+    CHECK_HIT(&s, ray(-2, 0, 0, 1, 0, 0), 4.0, v3(2, 0, 0), v3(1, 0, 0));
+    CHECK(misses(&s, ray(-2, 0, 0, -1, 0, 0)));
     /* Translated as well: the same hit moved by (10, 0, 0). */
     lz_xform t = lz_xform_translate(v3(10, 0, 0)), st = scale(2, 1, 1);
     lz_xform m = lz_xform_then(&st, &t);
@@ -1220,4 +1223,115 @@ TEST(geom_sphere_bounds_tight)
     b = lz_geom_bounds(&e);
     CHECK_NEAR(b.hi.x, sqrt(2.5), 1e-12);
     CHECK_NEAR(b.hi.y, sqrt(2.5), 1e-12);
+}
+
+/* ---- crossings and Inside() agree ---- */
+
+/*
+ * For closed shapes, along a ray from outside the crossings alternate
+ * entering and leaving: the midpoint between crossings k and k+1 is inside
+ * exactly when k is even, and the point beyond the last one is outside.
+ */
+static void check_inside_alternates(const lz_object *o, int line)
+{
+    lz_bbox b = lz_geom_bounds(o);
+    lz_vec3 c = v3_scale(v3_add(b.lo, b.hi), 0.5);
+    double size = v3_len(v3_sub(b.hi, b.lo));
+    unsigned seed = 99;
+    int rays = 0;
+    for (int k = 0; k < 2000; k++) {
+        lz_vec3 dir = v3(urand(&seed) - 0.5, urand(&seed) - 0.5, urand(&seed) - 0.5);
+        if (v3_len(dir) < 1e-3)
+            continue;
+        lz_ray r;
+        r.o = v3_madd(c, v3_norm(dir), 2 * size);
+        lz_vec3 aim = v3_add(c, v3_scale(v3(urand(&seed) - 0.5, urand(&seed) - 0.5,
+                                            urand(&seed) - 0.5), size));
+        r.d = v3_norm(v3_sub(aim, r.o));
+        lz_crossing x[8];
+        int n = lz_geom_crossings(o, &r, RAY_TMIN, HUGE_VAL, x, 8);
+        if (n == 0)
+            continue;
+        rays++;
+        if (n % 2 != 0)
+            lz_test_fail(__FILE__, line, "odd number of crossings (%d)", n);
+        for (int i = 0; i + 1 < n; i++) {
+            if (x[i + 1].hit.t - x[i].hit.t < 1e-6)
+                continue; /* a grazing pair: the midpoint is too close to call */
+            lz_vec3 m = v3_madd(r.o, r.d, 0.5 * (x[i].hit.t + x[i + 1].hit.t));
+            if (lz_geom_inside(o, m) != (i % 2 == 0))
+                lz_test_fail(__FILE__, line, "inside() wrong between crossings %d and %d", i,
+                             i + 1);
+        }
+        lz_vec3 after = v3_madd(r.o, r.d, x[n - 1].hit.t + 1e-3);
+        if (lz_geom_inside(o, after))
+            lz_test_fail(__FILE__, line, "inside() after the last crossing");
+    }
+    if (rays < 200)
+        lz_test_fail(__FILE__, line, "only %d rays hit", rays);
+}
+
+TEST(geom_inside_agrees_with_crossings)
+{
+    lz_xform rot = lz_xform_rotate(v3(20, 35, 50)), sc = scale(1.5, 0.5, 2.5);
+    lz_xform tr = lz_xform_translate(v3(1, -2, 3));
+    lz_xform a = lz_xform_then(&sc, &rot);
+    lz_xform m = lz_xform_then(&a, &tr);
+    lz_object s = sphere(v3(0.5, 0, 0), 1);
+    check_inside_alternates(&s, __LINE__);
+    set_xform(&s, m);
+    check_inside_alternates(&s, __LINE__);
+    lz_object b = box(v3(-1, -0.5, -2), v3(1, 0.5, 2));
+    check_inside_alternates(&b, __LINE__);
+    set_xform(&b, m);
+    check_inside_alternates(&b, __LINE__);
+    lz_object c = cone(v3(0, 0, 0), 1, v3(1, 2, 0.5), 0.3, 0);
+    check_inside_alternates(&c, __LINE__);
+    set_xform(&c, m);
+    check_inside_alternates(&c, __LINE__);
+    lz_object p = cone(v3(0, 0, 0), 0, v3(1, 2, 0.5), 1.2, 0); /* pointed */
+    check_inside_alternates(&p, __LINE__);
+    lz_object y = cone(v3(0, 0, 0), 0.7, v3(1, 2, 0.5), 0.7, 0);
+    set_xform(&y, m);
+    check_inside_alternates(&y, __LINE__);
+    lz_mesh *ms = sphere_mesh(16, 8);
+    lz_object o = mesh_obj(ms);
+    o.u.mesh.has_inside = 1;
+    o.u.mesh.inside_vector = v3(0.123, 0.456, 0.789);
+    set_xform(&o, m);
+    check_inside_alternates(&o, __LINE__);
+    mesh_free(ms);
+}
+
+/* Every crossing lies on the surface: implicit functions in object space. */
+TEST(geom_crossings_on_surface)
+{
+    lz_xform rot = lz_xform_rotate(v3(10, 60, -30)), sc = scale(0.7, 1.9, 1.2);
+    lz_xform m = lz_xform_then(&sc, &rot);
+    lz_object s = sphere(v3(0.2, -0.3, 0.1), 1.3);
+    set_xform(&s, m);
+    lz_object c = cone(v3(0, 0, 0), 0, v3(0, 0, 2), 1, 1); /* open: side only */
+    set_xform(&c, m);
+    unsigned seed = 5;
+    int hits = 0;
+    for (int k = 0; k < 1000; k++) {
+        lz_ray r;
+        r.o = v3(urand(&seed) * 10 - 5, urand(&seed) * 10 - 5, -10);
+        r.d = v3_norm(v3_sub(v3(urand(&seed) * 2 - 1, urand(&seed) * 2 - 1, urand(&seed)),
+                             r.o));
+        lz_crossing x[8];
+        int n = lz_geom_crossings(&s, &r, RAY_TMIN, HUGE_VAL, x, 8);
+        for (int i = 0; i < n; i++, hits++) {
+            lz_vec3 q = lz_xform_inv_point(&s.xform, v3_madd(r.o, r.d, x[i].hit.t));
+            CHECK_NEAR(v3_len(v3_sub(q, s.u.sphere.centre)), 1.3, 1e-9);
+        }
+        n = lz_geom_crossings(&c, &r, RAY_TMIN, HUGE_VAL, x, 8);
+        for (int i = 0; i < n; i++, hits++) {
+            /* Radius z/2 along z from 0 to 2. */
+            lz_vec3 q = lz_xform_inv_point(&c.xform, v3_madd(r.o, r.d, x[i].hit.t));
+            CHECK_NEAR(sqrt(q.x * q.x + q.y * q.y), q.z / 2, 1e-9);
+            CHECK(q.z >= -1e-12 && q.z <= 2 + 1e-12);
+        }
+    }
+    CHECK(hits > 100);
 }
