@@ -11,7 +11,10 @@
  * x^2 + y^2 as the squared distance across it.
  *
  * POV-Ray gives a disc an inside: the half-space behind it (z < 0 in its
- * frame, i.e. (P - centre).n < 0).
+ * frame, i.e. (P - centre).n < 0).  For points exactly in the disc's plane
+ * POV's answer depends on the rounding of its frame matrix (checked against
+ * POV-Ray's inside(): about 4 in 10 such points come out inside); we say
+ * outside, as the exact value z = 0 would.
  */
 #include "geom/shapes.h"
 
