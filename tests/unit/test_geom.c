@@ -1335,3 +1335,30 @@ TEST(geom_crossings_on_surface)
     }
     CHECK(hits > 100);
 }
+
+/* ---- degenerate input: no hits, no NaN, no crash ---- */
+
+TEST(geom_degenerate_shapes)
+{
+    /* Collinear triangle (POV drops it). */
+    lz_object t = triangle(v3(0, 0, 0), v3(1, 1, 0), v3(2, 2, 0));
+    CHECK(misses(&t, ray(1, 1, -1, 0, 0, 1)));
+    /* Cylinder with coincident ends, cone with zero radii. */
+    lz_object c = cone(v3(0, 0, 0), 1, v3(0, 0, 0), 1, 0);
+    CHECK(misses(&c, ray(0, 0, -5, 0, 0, 1)));
+    CHECK(!lz_geom_inside(&c, v3(0, 0, 0)));
+    lz_object z = cone(v3(0, 0, 0), 0, v3(0, 1, 0), 0, 0);
+    CHECK(misses(&z, ray(0, 0.5, -5, 0, 0, 1)));
+    lz_bbox b = lz_geom_bounds(&c);
+    CHECK(v3_isfinite(b.lo) && v3_isfinite(b.hi));
+    /* Disc of radius 0. */
+    lz_object d = disc(v3(0, 0, 0), v3(0, 1, 0), 0, 0);
+    CHECK(misses(&d, ray(0.1, 5, 0, 0, -1, 0)));
+    /* An empty mesh. */
+    lz_mesh m;
+    memset(&m, 0, sizeof m);
+    lz_object o = mesh_obj(&m);
+    CHECK(misses(&o, ray(0, 0, -5, 0, 0, 1)));
+    b = lz_geom_bounds(&o);
+    CHECK(b.lo.x > b.hi.x); /* empty */
+}
