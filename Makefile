@@ -147,3 +147,69 @@ clean:
 	rm -rf build
 
 -include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d)
+
+# ---- bench and mesh tools (bvh branch) ----
+# Self-contained: `make bench` (luz's BVH vs Embree when libembree-dev is
+# installed; Embree is linked into the benchmark only, never into luz),
+# build/tools/mesh2pov.  Until src/meshio/module.mk is included with the
+# other modules above, its objects are built here and linked beside
+# libluz.a, and its tests run with `make meshio-test`.
+MODELS ?= ../shared/models
+BENCH_ARGS ?=
+ifeq ($(filter src/meshio/%,$(LIB_SRC)),)
+LZ_SAVED_TEST_SRC := $(TEST_SRC)
+LZ_SAVED_LIB_SRC := $(LIB_SRC)
+include src/meshio/module.mk
+MESHIO_SRC := $(filter-out $(LZ_SAVED_LIB_SRC),$(LIB_SRC))
+LIB_SRC := $(LZ_SAVED_LIB_SRC)
+TEST_SRC := $(LZ_SAVED_TEST_SRC)
+MESHIO_OBJ := $(MESHIO_SRC:%.c=build/obj/%.o)
+MESHIO_TEST_OBJ := $(MESHIO_SRC:%.c=build/test/%.o) build/test/tests/unit/test_meshio.o
+.PHONY: meshio-test
+build/test/registry-meshio.c: tests/unit/test_meshio.c tests/harness/registry.sh
+	@mkdir -p $(dir $@)
+	$(Q)sh tests/harness/registry.sh tests/unit/test_meshio.c > $@.tmp && mv $@.tmp $@
+build/test/registry-meshio.o: build/test/registry-meshio.c
+	$(Q)$(CC) $(TEST_CFLAGS) -c $< -o $@
+build/test/unit-meshio: $(MESHIO_TEST_OBJ) build/test/tests/harness/runner.o build/test/registry-meshio.o $(TEST_LIB_OBJ)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $^ -lm
+meshio-test: build/test/unit-meshio
+	@./build/test/unit-meshio $(T)
+-include $(MESHIO_OBJ:.o=.d) $(MESHIO_TEST_OBJ:.o=.d)
+else
+MESHIO_OBJ :=
+endif
+
+EMBREE_LIBS := $(shell $(PKG_CONFIG) --libs embree3 2>/dev/null)
+EMBREE_CFLAGS := $(shell $(PKG_CONFIG) --cflags embree3 2>/dev/null)
+ifeq ($(EMBREE_LIBS),)
+ifneq ($(wildcard /usr/include/embree3/rtcore.h),)
+EMBREE_LIBS := -lembree3
+endif
+endif
+ifneq ($(EMBREE_LIBS),)
+BENCH_DEFS := -DLZ_BENCH_EMBREE $(EMBREE_CFLAGS)
+endif
+
+build/obj/tools/bench/bench.o: tools/bench/bench.c
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  CC      $<")
+	$(Q)$(CC) $(LZ_CPPFLAGS) $(CPPFLAGS) $(BENCH_DEFS) -std=gnu99 -Wall -Wextra -pthread $(CFLAGS) -MMD -MP -c $< -o $@
+
+build/tools/bench: build/obj/tools/bench/bench.o $(MESHIO_OBJ) build/libluz.a
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(EMBREE_LIBS) $(LZ_LIBS)
+
+build/tools/mesh2pov: build/obj/tools/mesh2pov.o $(MESHIO_OBJ) build/libluz.a
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LZ_LIBS)
+
+tools: build/tools/mesh2pov
+
+bench: build/tools/bench
+	./build/tools/bench --models $(MODELS) $(BENCH_ARGS)
+
+-include build/obj/tools/bench/bench.d

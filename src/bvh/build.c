@@ -107,14 +107,18 @@ static void fbox_empty(fbox *b)
     }
 }
 
+/* Branch-free min/max (minss/maxss); a NaN in lo/hi leaves the box as it was. */
+static inline float fmin_keep(float x, float acc) { return x < acc ? x : acc; }
+static inline float fmax_keep(float x, float acc) { return x > acc ? x : acc; }
+
 static inline void fbox_grow(fbox *b, const float *lo, const float *hi)
 {
-    for (int k = 0; k < 3; k++) {
-        if (lo[k] < b->lo[k])
-            b->lo[k] = lo[k];
-        if (hi[k] > b->hi[k])
-            b->hi[k] = hi[k];
-    }
+    b->lo[0] = fmin_keep(lo[0], b->lo[0]);
+    b->lo[1] = fmin_keep(lo[1], b->lo[1]);
+    b->lo[2] = fmin_keep(lo[2], b->lo[2]);
+    b->hi[0] = fmax_keep(hi[0], b->hi[0]);
+    b->hi[1] = fmax_keep(hi[1], b->hi[1]);
+    b->hi[2] = fmax_keep(hi[2], b->hi[2]);
 }
 
 static inline void fbox_grow_box(fbox *b, const fbox *o) { fbox_grow(b, o->lo, o->hi); }
@@ -133,15 +137,14 @@ static double fbox_area(const fbox *b)
 /* ---- the builder ---- */
 
 typedef struct task {
-    uint32_t b, e, slot, depth;
+    uint32_t b, e, depth;
     fbox bounds;  /* of the primitives' boxes */
     fbox cbounds; /* of their centroids (stored doubled: lo + hi) */
 } task;
 
 typedef struct builder {
-    const lzb_prim *prims;
+    lzb_prim *refs;
     uint32_t *idx;
-    lzb_node *nodes;
     lzb_params p;
     /* Top phase: subtrees at most this large are deferred to the pool. */
     uint32_t defer_below;
@@ -155,23 +158,54 @@ static inline float cent(const lzb_prim *pr, int axis) { return pr->lo[axis] + p
 static inline double blocks(uint32_t n, uint32_t block) { return (double)((n + block - 1) / block); }
 
 /* The bin of a centroid coordinate; the same expression for binning and partitioning. */
-static inline int bin_of(float c, float cmin, float scale)
+static inline int bin_of(float c, float cmin, float scale, int nb)
 {
     float f = (c - cmin) * scale;
     if (!(f > 0.0f))
         return 0;
-    if (f >= (float)(NBINS - 1))
-        return NBINS - 1;
+    if (f >= (float)(nb - 1))
+        return nb - 1;
     return (int)f;
 }
 
-static void make_leaf(builder *B, const task *t)
+/* A growable node array: the top of the tree has one, each task another. */
+typedef struct narr {
+    lzb_node *p;
+    uint32_t n, cap;
+    int oom;
+} narr;
+
+/* Child values >= this (and below LZB_LEAF) in the top array name pending task value - PENDING_MIN. */
+#define PENDING_MIN 0x40000000u
+
+static uint32_t narr_alloc(narr *a)
 {
-    lzb_node *n = &B->nodes[t->slot];
+    if (a->n == a->cap) {
+        uint32_t nc = a->cap ? 2 * a->cap : 256;
+        lzb_node *np = realloc(a->p, (size_t)nc * sizeof *np);
+        if (!np) {
+            a->oom = 1;
+            return UINT32_MAX;
+        }
+        a->p = np;
+        a->cap = nc;
+    }
+    return a->n++;
+}
+
+static uint32_t make_leaf(builder *B, const task *t, narr *out)
+{
+    uint32_t me = narr_alloc(out);
+    if (me == UINT32_MAX)
+        return 0;
+    lzb_node *n = &out->p[me];
     memcpy(n->lo, t->bounds.lo, sizeof n->lo);
     memcpy(n->hi, t->bounds.hi, sizeof n->hi);
     n->a = t->b;
     n->b = LZB_LEAF | (t->e - t->b);
+    for (uint32_t i = t->b; i < t->e; i++)
+        B->idx[i] = B->refs[i].id;
+    return me;
 }
 
 /* Splits [b, e) at its middle index; child bounds by two passes. */
@@ -184,7 +218,7 @@ static uint32_t split_middle(builder *B, const task *t, task *l, task *r)
         fbox_empty(cb[s]);
     }
     for (uint32_t i = t->b; i < t->e; i++) {
-        const lzb_prim *pr = &B->prims[B->idx[i]];
+        const lzb_prim *pr = &B->refs[i];
         int s = i >= m;
         float c[3] = { cent(pr, 0), cent(pr, 1), cent(pr, 2) };
         fbox_grow(bx[s], pr->lo, pr->hi);
@@ -207,11 +241,13 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
     bin bins[3][NBINS];
     float scale[3];
     int live[3];
+    /* Small nodes get fewer bins: the bins' setup and sweep would cost more than the binning. */
+    const int nb = nprim < NBINS ? (nprim < 4 ? 4 : (int)nprim) : NBINS;
     for (int a = 0; a < 3; a++) {
         float ext = t->cbounds.hi[a] - t->cbounds.lo[a];
         live[a] = ext > 0.0f && isfinite(ext);
-        scale[a] = live[a] ? (float)NBINS / ext : 0.0f;
-        for (int k = 0; k < NBINS; k++) {
+        scale[a] = live[a] ? (float)nb / ext : 0.0f;
+        for (int k = 0; k < nb; k++) {
             fbox_empty(&bins[a][k].box);
             bins[a][k].n = 0;
         }
@@ -220,9 +256,9 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
     if (!live[0] && !live[1] && !live[2])
         return 0;
     for (uint32_t i = t->b; i < t->e; i++) {
-        const lzb_prim *pr = &B->prims[B->idx[i]];
+        const lzb_prim *pr = &B->refs[i];
         for (int a = 0; a < 3; a++) {
-            int k = bin_of(cent(pr, a), t->cbounds.lo[a], scale[a]);
+            int k = bin_of(cent(pr, a), t->cbounds.lo[a], scale[a], nb);
             bin *bn = &bins[a][k];
             fbox_grow(&bn->box, pr->lo, pr->hi);
             bn->n++;
@@ -237,14 +273,14 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
         fbox acc;
         fbox_empty(&acc);
         uint32_t cnt = 0;
-        for (int k = NBINS - 1; k > 0; k--) {
+        for (int k = nb - 1; k > 0; k--) {
             fbox_grow_box(&acc, &bins[a][k].box);
             cnt += bins[a][k].n;
             rcost[k] = cnt ? fbox_area(&acc) * blocks(cnt, B->p.block) : -1.0;
         }
         fbox_empty(&acc);
         cnt = 0;
-        for (int k = 1; k < NBINS; k++) {
+        for (int k = 1; k < nb; k++) {
             fbox_grow_box(&acc, &bins[a][k - 1].box);
             cnt += bins[a][k - 1].n;
             if (cnt == 0 || cnt == nprim)
@@ -274,61 +310,57 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
     fbox_empty(&l->cbounds);
     fbox_empty(&r->cbounds);
     while (i < j) {
-        const lzb_prim *pr = &B->prims[B->idx[i]];
+        const lzb_prim *pr = &B->refs[i];
         float c[3] = { cent(pr, 0), cent(pr, 1), cent(pr, 2) };
-        if (bin_of(c[a], cmin, sc) < best_k) {
+        if (bin_of(c[a], cmin, sc, nb) < best_k) {
             fbox_grow(&l->cbounds, c, c);
             i++;
         } else {
             fbox_grow(&r->cbounds, c, c);
             j--;
-            uint32_t tmp = B->idx[i];
-            B->idx[i] = B->idx[j];
-            B->idx[j] = tmp;
+            lzb_prim tmp = B->refs[i];
+            B->refs[i] = B->refs[j];
+            B->refs[j] = tmp;
         }
     }
     fbox_empty(&l->bounds);
     fbox_empty(&r->bounds);
-    for (int k = 0; k < NBINS; k++)
+    for (int k = 0; k < nb; k++)
         fbox_grow_box(k < best_k ? &l->bounds : &r->bounds, &bins[a][k].box);
     return i;
 }
 
-static void push_pending(builder *B, const task *t)
+static uint32_t push_pending(builder *B, const task *t)
 {
     if (B->npending == B->cap_pending) {
         uint32_t nc = B->cap_pending ? 2 * B->cap_pending : 64;
         task *np = realloc(B->pending, nc * sizeof *np);
         if (!np) {
             B->oom = 1;
-            return;
+            return 0;
         }
         B->pending = np;
         B->cap_pending = nc;
     }
-    B->pending[B->npending++] = *t;
+    B->pending[B->npending] = *t;
+    return PENDING_MIN + B->npending++;
 }
 
-static void build_rec(builder *B, const task *t, int top)
+/* Builds the subtree of t into out; returns its root's index (or a pending task's name). */
+static uint32_t build_rec(builder *B, const task *t, int top, narr *out)
 {
     uint32_t n = t->e - t->b;
-    if (top && n <= B->defer_below) {
-        push_pending(B, t);
-        return;
-    }
-    if (n <= 1 || (!B->p.sah_leaf && n <= B->p.max_leaf)) {
-        make_leaf(B, t);
-        return;
-    }
+    if (top && n <= B->defer_below)
+        return push_pending(B, t);
+    if (n <= 1 || (!B->p.sah_leaf && n <= B->p.max_leaf))
+        return make_leaf(B, t, out);
     task l, r;
     uint32_t m = 0;
     int made_leaf = 0;
     if (t->depth < MAX_SAH_DEPTH)
         m = split_sah(B, t, &l, &r, &made_leaf);
-    if (made_leaf || (m == 0 && n <= B->p.max_leaf)) {
-        make_leaf(B, t);
-        return;
-    }
+    if (made_leaf || (m == 0 && n <= B->p.max_leaf))
+        return make_leaf(B, t, out);
     if (m == 0)
         m = split_middle(B, t, &l, &r);
     l.b = t->b;
@@ -336,40 +368,44 @@ static void build_rec(builder *B, const task *t, int top)
     r.b = m;
     r.e = t->e;
     l.depth = r.depth = t->depth + 1;
-    l.slot = t->slot + 1;
-    r.slot = t->slot + 2 * (m - t->b);
-    lzb_node *nd = &B->nodes[t->slot];
-    memcpy(nd->lo, t->bounds.lo, sizeof nd->lo);
-    memcpy(nd->hi, t->bounds.hi, sizeof nd->hi);
-    nd->a = l.slot;
-    nd->b = r.slot;
-    build_rec(B, &l, top);
-    build_rec(B, &r, top);
+    uint32_t me = narr_alloc(out);
+    if (me == UINT32_MAX)
+        return 0;
+    memcpy(out->p[me].lo, t->bounds.lo, sizeof out->p[me].lo);
+    memcpy(out->p[me].hi, t->bounds.hi, sizeof out->p[me].hi);
+    uint32_t lc = build_rec(B, &l, top, out);
+    uint32_t rc = build_rec(B, &r, top, out);
+    out->p[me].a = lc;
+    out->p[me].b = rc;
+    return me;
 }
+
+typedef struct pending_ctx {
+    builder *B;
+    narr *arrs;
+} pending_ctx;
 
 static void build_pending(void *ctx, uint32_t i)
 {
-    builder *B = ctx;
-    build_rec(B, &B->pending[i], 0);
+    pending_ctx *pc = ctx;
+    build_rec(pc->B, &pc->B->pending[i], 0, &pc->arrs[i]);
 }
 
-int lzb_build(lzb_tree *t, const lzb_prim *prims, uint32_t n, int threads, const lzb_params *p)
+int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_params *p)
 {
     memset(t, 0, sizeof *t);
     t->n = n;
     if (n == 0)
         return 1;
-    t->nodes = malloc((2 * (size_t)n - 1) * sizeof *t->nodes);
-    t->idx = malloc((size_t)n * sizeof *t->idx);
-    if (!t->nodes || !t->idx) {
-        lzb_free(t);
+    if (n >= (1u << 29))
         return 0;
-    }
+    t->idx = malloc((size_t)n * sizeof *t->idx);
+    if (!t->idx)
+        return 0;
     builder B;
     memset(&B, 0, sizeof B);
-    B.prims = prims;
+    B.refs = prims;
     B.idx = t->idx;
-    B.nodes = t->nodes;
     B.p = *p;
     if (B.p.max_leaf < 1)
         B.p.max_leaf = 1;
@@ -378,14 +414,15 @@ int lzb_build(lzb_tree *t, const lzb_prim *prims, uint32_t n, int threads, const
     task root;
     root.b = 0;
     root.e = n;
-    root.slot = 0;
     root.depth = 0;
     fbox_empty(&root.bounds);
     fbox_empty(&root.cbounds);
     for (uint32_t i = 0; i < n; i++) {
-        t->idx[i] = i;
-        float c[3] = { cent(&prims[i], 0), cent(&prims[i], 1), cent(&prims[i], 2) };
-        fbox_grow(&root.bounds, prims[i].lo, prims[i].hi);
+        lzb_prim *r = &prims[i];
+        r->id = i;
+        r->pad = 0;
+        float c[3] = { cent(r, 0), cent(r, 1), cent(r, 2) };
+        fbox_grow(&root.bounds, r->lo, r->hi);
         fbox_grow(&root.cbounds, c, c);
     }
     threads = lzb_threads(threads);
@@ -393,11 +430,71 @@ int lzb_build(lzb_tree *t, const lzb_prim *prims, uint32_t n, int threads, const
     B.defer_below = top ? n / (16u * (uint32_t)threads) : 0;
     if (B.defer_below < 1024)
         B.defer_below = 1024;
-    build_rec(&B, &root, top);
-    if (!B.oom && B.npending)
-        lzb_parallel_for(threads, B.npending, build_pending, &B);
+    narr topa;
+    memset(&topa, 0, sizeof topa);
+    build_rec(&B, &root, top, &topa);
+    narr *arrs = NULL;
+    int oom = B.oom || topa.oom;
+    if (!oom && B.npending) {
+        arrs = calloc(B.npending, sizeof *arrs);
+        if (!arrs) {
+            oom = 1;
+        } else {
+            pending_ctx pc = { &B, arrs };
+            lzb_parallel_for(threads, B.npending, build_pending, &pc);
+        }
+    }
+    /* Concatenate: the top array, then each task's in task order. */
+    uint64_t total = topa.n;
+    for (uint32_t k = 0; arrs && k < B.npending; k++) {
+        oom |= arrs[k].oom;
+        total += arrs[k].n;
+    }
+    if (!oom && total < PENDING_MIN) {
+        t->nodes = malloc((size_t)total * sizeof *t->nodes);
+        t->nnodes = (uint32_t)total;
+    }
+    if (t->nodes) {
+        uint32_t *off = malloc((B.npending + 1) * sizeof *off);
+        if (off) {
+            uint32_t o = topa.n;
+            for (uint32_t k = 0; k < B.npending; k++) {
+                off[k] = o;
+                o += arrs[k].n;
+            }
+            for (uint32_t i = 0; i < topa.n; i++) {
+                lzb_node nd = topa.p[i];
+                if (!(nd.b & LZB_LEAF)) {
+                    if (nd.a >= PENDING_MIN)
+                        nd.a = off[nd.a - PENDING_MIN];
+                    if (nd.b >= PENDING_MIN)
+                        nd.b = off[nd.b - PENDING_MIN];
+                }
+                t->nodes[i] = nd;
+            }
+            for (uint32_t k = 0; k < B.npending; k++) {
+                lzb_node *dst = t->nodes + off[k];
+                for (uint32_t i = 0; i < arrs[k].n; i++) {
+                    lzb_node nd = arrs[k].p[i];
+                    if (!(nd.b & LZB_LEAF)) {
+                        nd.a += off[k];
+                        nd.b += off[k];
+                    }
+                    dst[i] = nd;
+                }
+            }
+            free(off);
+        } else {
+            free(t->nodes);
+            t->nodes = NULL;
+        }
+    }
+    for (uint32_t k = 0; arrs && k < B.npending; k++)
+        free(arrs[k].p);
+    free(arrs);
+    free(topa.p);
     free(B.pending);
-    if (B.oom) {
+    if (!t->nodes) {
         lzb_free(t);
         return 0;
     }

@@ -3,12 +3,10 @@
  * build.h - bvh/ internal: the binned-SAH binary tree builder shared by the
  * generic object tree (bvh.c) and the triangle tree (mesh_accel.c).
  *
- * Node slots are assigned from the primitive range alone: a node over the
- * range [b, e) of the index array owns the 2(e-b)-1 slots that start at its
- * own slot, its left child over [b, m) starts one after it and its right
- * child 2(m-b) after it.  So every subtree writes to a region known before
- * it is built, the subtrees can be built by any thread in any order, and the
- * result is the same tree for every thread count (issue 4: determinism).
+ * Determinism (issue 4): the splits depend only on the primitives, the top of
+ * the tree is built on one thread, and each subtree below it (a task) writes
+ * its nodes to its own array; the arrays are concatenated in task order at
+ * the end.  So the tree is the same for every thread count and schedule.
  */
 #ifndef LZ_BVH_BUILD_H
 #define LZ_BVH_BUILD_H
@@ -16,9 +14,14 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* A primitive's box, in float, already rounded outward by the caller. */
+/*
+ * A primitive's box, in float, already rounded outward by the caller.  The
+ * builder sets id to the primitive's index and reorders the array (it moves
+ * boxes with their ids so that partitions stream through memory).
+ */
 typedef struct lzb_prim {
     float lo[3], hi[3];
+    uint32_t id, pad;
 } lzb_prim;
 
 #define LZB_LEAF 0x80000000u
@@ -37,13 +40,17 @@ typedef struct lzb_params {
 } lzb_params;
 
 typedef struct lzb_tree {
-    lzb_node *nodes; /* 2n-1 slots (sparse), root in slot 0 */
+    lzb_node *nodes; /* depth-first within each subtree; root at 0 */
+    uint32_t nnodes; /* 2 * leaves - 1 */
     uint32_t *idx;   /* n primitive indices in leaf order */
     uint32_t n;
 } lzb_tree;
 
-/* threads: >= 1.  Returns 0 on out of memory.  n == 0 gives an empty tree. */
-int lzb_build(lzb_tree *t, const lzb_prim *prims, uint32_t n, int threads, const lzb_params *p);
+/*
+ * threads: >= 1.  Returns 0 on out of memory or n >= 2^29.  n == 0 gives an
+ * empty tree.  prims is reordered (see lzb_prim).
+ */
+int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_params *p);
 void lzb_free(lzb_tree *t);
 
 /* 0 -> the number of online processors (at least 1). */

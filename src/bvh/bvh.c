@@ -38,13 +38,6 @@ struct lz_bvh {
 
 #define STACK_MAX 256
 
-static uint32_t count_nodes(const lzb_node *nodes, uint32_t s)
-{
-    if (nodes[s].b & LZB_LEAF)
-        return 1;
-    return 1 + count_nodes(nodes, nodes[s].a) + count_nodes(nodes, nodes[s].b);
-}
-
 /* Depth-first copy: returns the index of the copy of slot s. */
 static uint32_t flatten(lz_bvh *b, const lzb_node *nodes, uint32_t s)
 {
@@ -98,7 +91,7 @@ lz_bvh *lz_bvh_build(const lz_bbox *boxes, uint32_t n, int threads)
         free(b);
         return NULL;
     }
-    uint32_t nn = count_nodes(t.nodes, 0);
+    uint32_t nn = t.nnodes;
     b->nodes = malloc((size_t)nn * sizeof *b->nodes);
     if (!b->nodes) {
         lzb_free(&t);

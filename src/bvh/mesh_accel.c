@@ -250,8 +250,8 @@ lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
         free(a);
         return NULL;
     }
-    /* Leaves hold >= 1 triangle: at most ntris blocks and ntris 4-wide nodes. */
-    uint32_t cap = m->ntris;
+    /* Binary tree of L leaves: L blocks and at most L 4-wide nodes. */
+    uint32_t cap = (t.nnodes + 1) / 2;
     collapse_ctx c;
     c.t = &t;
     c.m = m;

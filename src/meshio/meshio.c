@@ -1,0 +1,320 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * meshio.c - what the OBJ and PLY readers share: reading the file, decimal
+ * numbers, growable arrays and moving the result into an lz_mesh.
+ *
+ * Numbers: the common short forms (at most 15 significant digits, a decimal
+ * exponent within +-22) are converted exactly by one multiplication or
+ * division of two exactly representable doubles (Clinger's fast path), so
+ * the result is the correctly rounded double; longer forms go to strtod.
+ */
+#include "meshio/meshio.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "meshio/meshio_internal.h"
+
+static const double pow10_exact[23] = { 1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22 };
+
+static int lower(int c) { return c >= 'A' && c <= 'Z' ? c + 32 : c; }
+
+static const char *match_word(const char *p, const char *end, const char *w)
+{
+    while (*w) {
+        if (p >= end || lower((unsigned char)*p) != *w)
+            return NULL;
+        p++;
+        w++;
+    }
+    return p;
+}
+
+const char *lzm_parse_double(const char *p, const char *end, double *out)
+{
+    const char *start = p;
+    int neg = 0;
+    if (p < end && (*p == '+' || *p == '-')) {
+        neg = *p == '-';
+        p++;
+    }
+    if (p < end && (lower((unsigned char)*p) == 'n' || lower((unsigned char)*p) == 'i')) {
+        const char *q;
+        if ((q = match_word(p, end, "nan")) != NULL) {
+            *out = NAN;
+            return q;
+        }
+        if ((q = match_word(p, end, "infinity")) != NULL || (q = match_word(p, end, "inf")) != NULL) {
+            *out = neg ? -HUGE_VAL : HUGE_VAL;
+            return q;
+        }
+        return NULL;
+    }
+    uint64_t m = 0;
+    int nd = 0, e10 = 0, any = 0;
+    while (p < end && *p >= '0' && *p <= '9') {
+        any = 1;
+        if (nd < 19) {
+            m = m * 10 + (uint64_t)(*p - '0');
+            if (m)
+                nd++;
+        } else {
+            e10++;
+        }
+        p++;
+    }
+    if (p < end && *p == '.') {
+        p++;
+        while (p < end && *p >= '0' && *p <= '9') {
+            any = 1;
+            if (nd < 19) {
+                m = m * 10 + (uint64_t)(*p - '0');
+                if (m)
+                    nd++;
+                e10--;
+            }
+            p++;
+        }
+    }
+    if (!any)
+        return NULL;
+    if (p < end && (*p == 'e' || *p == 'E')) {
+        const char *q = p + 1;
+        int eneg = 0;
+        if (q < end && (*q == '+' || *q == '-')) {
+            eneg = *q == '-';
+            q++;
+        }
+        if (q < end && *q >= '0' && *q <= '9') {
+            int ex = 0;
+            while (q < end && *q >= '0' && *q <= '9') {
+                if (ex < 100000)
+                    ex = ex * 10 + (*q - '0');
+                q++;
+            }
+            e10 += eneg ? -ex : ex;
+            p = q;
+        }
+    }
+    if (m == 0) {
+        *out = neg ? -0.0 : 0.0;
+        return p;
+    }
+    if (nd <= 15 && e10 >= -22 && e10 <= 22) {
+        double v = (double)m;
+        v = e10 < 0 ? v / pow10_exact[-e10] : v * pow10_exact[e10];
+        *out = neg ? -v : v;
+        return p;
+    }
+    /* Rare long forms: strtod on a copy (the buffer need not be terminated). */
+    size_t len = (size_t)(p - start);
+    char small[128];
+    char *tmp = len < sizeof small ? small : malloc(len + 1);
+    if (!tmp)
+        return NULL;
+    memcpy(tmp, start, len);
+    tmp[len] = 0;
+    *out = strtod(tmp, NULL);
+    if (tmp != small)
+        free(tmp);
+    return p;
+}
+
+const char *lzm_parse_int(const char *p, const char *end, int64_t *out)
+{
+    int neg = 0;
+    if (p < end && (*p == '+' || *p == '-')) {
+        neg = *p == '-';
+        p++;
+    }
+    if (!(p < end && *p >= '0' && *p <= '9'))
+        return NULL;
+    int64_t v = 0;
+    while (p < end && *p >= '0' && *p <= '9') {
+        if (v > (INT64_MAX - 9) / 10)
+            return NULL;
+        v = v * 10 + (*p - '0');
+        p++;
+    }
+    *out = neg ? -v : v;
+    return p;
+}
+
+int lzm_reserve(lzm_buf *b, size_t n)
+{
+    if (n <= b->cap)
+        return 1;
+    size_t nc = b->cap ? b->cap : 1024;
+    while (nc < n) {
+        if (nc > ((size_t)-1) / 2 / b->elem)
+            return 0;
+        nc *= 2;
+    }
+    void *np = realloc(b->p, nc * b->elem);
+    if (!np)
+        return 0;
+    b->p = np;
+    b->cap = nc;
+    return 1;
+}
+
+void lzm_buf_free(lzm_buf *b)
+{
+    free(b->p);
+    b->p = NULL;
+    b->n = b->cap = 0;
+}
+
+int lzm_finish(lz_mesh *m, lzm_buf *verts, lzm_buf *tris, lzm_buf *normals, lzm_buf *nidx)
+{
+    size_t nt = tris->n / 3;
+    uint8_t *flat = malloc(nt ? nt : 1);
+    if (!flat) {
+        lzm_buf_free(verts);
+        lzm_buf_free(tris);
+        if (normals)
+            lzm_buf_free(normals);
+        if (nidx)
+            lzm_buf_free(nidx);
+        return 0;
+    }
+    m->nverts = (uint32_t)(verts->n / 3);
+    m->ntris = (uint32_t)nt;
+    m->verts = verts->p;
+    m->tris = tris->p;
+    verts->p = tris->p = NULL;
+    m->normals = NULL;
+    m->ntris_idx = NULL;
+    m->nnormals = 0;
+    if (normals && normals->n) {
+        m->nnormals = (uint32_t)(normals->n / 3);
+        m->normals = normals->p;
+        normals->p = NULL;
+        /* scene.h wants unit normals; files often do not have them.  Zero stays zero. */
+        for (size_t i = 0; i < m->nnormals; i++) {
+            float *n = &m->normals[3 * i];
+            double l = sqrt((double)n[0] * n[0] + (double)n[1] * n[1] + (double)n[2] * n[2]);
+            if (l > 0 && l != 1.0)
+                for (int k = 0; k < 3; k++)
+                    n[k] = (float)(n[k] / l);
+        }
+        if (nidx) {
+            m->ntris_idx = nidx->p;
+            nidx->p = NULL;
+        } else {
+            m->ntris_idx = malloc(nt * 3 * sizeof *m->ntris_idx + 1);
+            if (m->ntris_idx)
+                memcpy(m->ntris_idx, m->tris, nt * 3 * sizeof *m->ntris_idx);
+        }
+        if (!m->ntris_idx) {
+            free(flat);
+            lz_mesh_arrays_free(m);
+            return 0;
+        }
+    }
+    if (normals)
+        lzm_buf_free(normals);
+    if (nidx)
+        lzm_buf_free(nidx);
+    for (size_t t = 0; t < nt; t++) {
+        int f = 1;
+        if (m->ntris_idx) {
+            const float *a = &m->normals[3 * (size_t)m->ntris_idx[3 * t]];
+            const float *b = &m->normals[3 * (size_t)m->ntris_idx[3 * t + 1]];
+            const float *c = &m->normals[3 * (size_t)m->ntris_idx[3 * t + 2]];
+            f = memcmp(a, b, 3 * sizeof *a) == 0 && memcmp(a, c, 3 * sizeof *a) == 0;
+        }
+        flat[t] = (uint8_t)f;
+    }
+    m->flat = flat;
+    return 1;
+}
+
+void lz_mesh_arrays_free(lz_mesh *m)
+{
+    free(m->verts);
+    free(m->normals);
+    free(m->tris);
+    free(m->ntris_idx);
+    free(m->flat);
+    m->verts = m->normals = NULL;
+    m->tris = m->ntris_idx = NULL;
+    m->flat = NULL;
+    m->nverts = m->ntris = m->nnormals = 0;
+}
+
+size_t lz_mesh_arrays_bytes(const lz_mesh *m)
+{
+    size_t b = (size_t)m->nverts * 3 * sizeof(float) + (size_t)m->ntris * 3 * sizeof(uint32_t);
+    if (m->normals)
+        b += (size_t)m->nnormals * 3 * sizeof(float);
+    if (m->ntris_idx)
+        b += (size_t)m->ntris * 3 * sizeof(uint32_t);
+    if (m->flat)
+        b += m->ntris;
+    return b;
+}
+
+int lz_mesh_load(const char *path, lz_mesh *m, lz_diag_list *diag)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        lz_diag_add(diag, LUZ_SEVERITY_ERROR, path, 0, 0, "cannot open: %s", strerror(errno));
+        return 0;
+    }
+    char *buf = NULL;
+    size_t len = 0, cap = 0;
+    long size = -1;
+    if (fseek(f, 0, SEEK_END) == 0) {
+        size = ftell(f);
+        if (fseek(f, 0, SEEK_SET) != 0)
+            size = -1;
+    }
+    if (size >= 0) {
+        cap = (size_t)size + 1;
+        buf = malloc(cap);
+        if (!buf) {
+            fclose(f);
+            lz_diag_add(diag, LUZ_SEVERITY_ERROR, path, 0, 0, "out of memory reading %ld bytes", size);
+            return 0;
+        }
+    }
+    /* Read to the end whatever the size said (the file may change or be a pipe). */
+    for (;;) {
+        if (len == cap) {
+            size_t nc = cap ? 2 * cap : 1 << 16;
+            char *nb = realloc(buf, nc);
+            if (!nb) {
+                free(buf);
+                fclose(f);
+                lz_diag_add(diag, LUZ_SEVERITY_ERROR, path, 0, 0, "out of memory reading the file");
+                return 0;
+            }
+            buf = nb;
+            cap = nc;
+        }
+        size_t got = fread(buf + len, 1, cap - len, f);
+        len += got;
+        if (got == 0)
+            break;
+    }
+    int err = ferror(f);
+    fclose(f);
+    if (err) {
+        free(buf);
+        lz_diag_add(diag, LUZ_SEVERITY_ERROR, path, 0, 0, "read error");
+        return 0;
+    }
+    int ok;
+    if (len >= 4 && memcmp(buf, "ply", 3) == 0 && (buf[3] == '\n' || buf[3] == '\r'))
+        ok = lz_mesh_load_ply_mem(path, buf, len, m, diag);
+    else
+        ok = lz_mesh_load_obj_mem(path, buf, len, m, diag);
+    free(buf);
+    return ok;
+}
