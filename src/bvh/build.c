@@ -12,6 +12,13 @@
  */
 #include "bvh/build.h"
 
+#if defined(__SSE2__) && !defined(LZ_NO_SIMD)
+#define LZB_SSE 1
+#include <emmintrin.h>
+#else
+#define LZB_SSE 0
+#endif
+
 #include <math.h>
 #include <pthread.h>
 #include <stdlib.h>
@@ -151,6 +158,8 @@ typedef struct builder {
     task *pending;
     uint32_t npending, cap_pending;
     int oom;
+    int threads; /* for binning the top nodes in parallel */
+    int in_top;  /* 1 while the calling thread builds the top of the tree */
 } builder;
 
 static inline float cent(const lzb_prim *pr, int axis) { return pr->lo[axis] + pr->hi[axis]; }
@@ -227,6 +236,120 @@ static uint32_t split_middle(builder *B, const task *t, task *l, task *r)
     return m;
 }
 
+/* Bins of one node on the three axes. */
+typedef struct binset {
+    float lo[3][NBINS][4], hi[3][NBINS][4];
+    uint32_t n[3][NBINS];
+} binset;
+
+typedef struct binjob {
+    const lzb_prim *refs;
+    uint32_t b, e;
+    int nb;
+    float cmin[4], scale[4];
+} binjob;
+
+static void bins_clear(binset *s, int nb)
+{
+    for (int a = 0; a < 3; a++)
+        for (int k = 0; k < nb; k++) {
+            for (int c = 0; c < 4; c++) {
+                s->lo[a][k][c] = HUGE_VALF;
+                s->hi[a][k][c] = -HUGE_VALF;
+            }
+            s->n[a][k] = 0;
+        }
+}
+
+static void bins_merge(binset *d, const binset *s, int nb)
+{
+    for (int a = 0; a < 3; a++)
+        for (int k = 0; k < nb; k++) {
+            for (int c = 0; c < 3; c++) {
+                d->lo[a][k][c] = fmin_keep(s->lo[a][k][c], d->lo[a][k][c]);
+                d->hi[a][k][c] = fmax_keep(s->hi[a][k][c], d->hi[a][k][c]);
+            }
+            d->n[a][k] += s->n[a][k];
+        }
+}
+
+/* Bins refs[b, e) into s (cleared by the caller); the same bins as bin_of. */
+static void bin_range(const binjob *j, uint32_t b, uint32_t e, binset *s)
+{
+    const int nb = j->nb;
+#if LZB_SSE
+    const __m128 cmin = _mm_loadu_ps(j->cmin), scale = _mm_loadu_ps(j->scale);
+    const __m128 zero = _mm_setzero_ps(), top = _mm_set1_ps((float)(nb - 1));
+    /*
+     * Neighbouring primitives often fall in the same bins; a second set of
+     * bins for every other primitive halves the chains of dependent
+     * load-min-store updates.
+     */
+    binset *s2 = NULL, local;
+    if (e - b >= 512) {
+        s2 = &local;
+        bins_clear(s2, nb);
+    }
+    for (uint32_t i = b; i < e; i++) {
+        binset *dst = (s2 && (i & 1)) ? s2 : s;
+        const lzb_prim *pr = &j->refs[i];
+        __m128 lo = _mm_loadu_ps(pr->lo), hi = _mm_loadu_ps(pr->hi);
+        __m128 f = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(lo, hi), cmin), scale);
+        f = _mm_min_ps(_mm_max_ps(f, zero), top); /* a NaN becomes 0, as in bin_of */
+        int k[4];
+        _mm_storeu_si128((__m128i *)k, _mm_cvttps_epi32(f));
+        for (int a = 0; a < 3; a++) {
+            float *bl = dst->lo[a][k[a]], *bh = dst->hi[a][k[a]];
+            _mm_storeu_ps(bl, _mm_min_ps(lo, _mm_loadu_ps(bl))); /* NaN in lo: keeps the bin */
+            _mm_storeu_ps(bh, _mm_max_ps(hi, _mm_loadu_ps(bh)));
+            dst->n[a][k[a]]++;
+        }
+    }
+    if (s2)
+        bins_merge(s, s2, nb);
+#else
+    for (uint32_t i = b; i < e; i++) {
+        const lzb_prim *pr = &j->refs[i];
+        for (int a = 0; a < 3; a++) {
+            int k = bin_of(cent(pr, a), j->cmin[a], j->scale[a], nb);
+            float *bl = s->lo[a][k], *bh = s->hi[a][k];
+            for (int c = 0; c < 3; c++) {
+                bl[c] = fmin_keep(pr->lo[c], bl[c]);
+                bh[c] = fmax_keep(pr->hi[c], bh[c]);
+            }
+            s->n[a][k]++;
+        }
+    }
+#endif
+}
+
+/* Parallel binning of a large node: fixed chunks, merged in chunk order (exact either way). */
+typedef struct pbin {
+    const binjob *j;
+    binset *sets;
+    uint32_t chunk;
+} pbin;
+
+static void pbin_run(void *ctx, uint32_t c)
+{
+    pbin *p = ctx;
+    uint32_t b = p->j->b + c * p->chunk, e = b + p->chunk;
+    if (e > p->j->e)
+        e = p->j->e;
+    bins_clear(&p->sets[c], p->j->nb);
+    bin_range(p->j, b, e, &p->sets[c]);
+}
+
+static void bin_box(const binset *s, int a, int k, fbox *out)
+{
+    for (int c = 0; c < 3; c++) {
+        out->lo[c] = s->lo[a][k][c];
+        out->hi[c] = s->hi[a][k][c];
+    }
+}
+
+#define PAR_BIN_MIN 65536u
+
 /*
  * Binned SAH split.  Returns the split index m (b < m < e), or 0 when no
  * split beats `leaf_cost` (then *made_leaf is set) or no bin split exists.
@@ -234,11 +357,9 @@ static uint32_t split_middle(builder *B, const task *t, task *l, task *r)
 static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made_leaf)
 {
     const uint32_t nprim = t->e - t->b;
-    typedef struct bin {
-        fbox box;
-        uint32_t n;
-    } bin;
-    bin bins[3][NBINS];
+    binset bs;
+    binset *bins = &bs;
+    binjob j;
     float scale[3];
     int live[3];
     /* Small nodes get fewer bins: the bins' setup and sweep would cost more than the binning. */
@@ -247,22 +368,32 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
         float ext = t->cbounds.hi[a] - t->cbounds.lo[a];
         live[a] = ext > 0.0f && isfinite(ext);
         scale[a] = live[a] ? (float)nb / ext : 0.0f;
-        for (int k = 0; k < nb; k++) {
-            fbox_empty(&bins[a][k].box);
-            bins[a][k].n = 0;
-        }
+        j.cmin[a] = t->cbounds.lo[a];
+        j.scale[a] = scale[a];
     }
+    j.cmin[3] = j.scale[3] = 0.0f;
+    j.refs = B->refs;
+    j.b = t->b;
+    j.e = t->e;
+    j.nb = nb;
     *made_leaf = 0;
     if (!live[0] && !live[1] && !live[2])
         return 0;
-    for (uint32_t i = t->b; i < t->e; i++) {
-        const lzb_prim *pr = &B->refs[i];
-        for (int a = 0; a < 3; a++) {
-            int k = bin_of(cent(pr, a), t->cbounds.lo[a], scale[a], nb);
-            bin *bn = &bins[a][k];
-            fbox_grow(&bn->box, pr->lo, pr->hi);
-            bn->n++;
+    bins_clear(&bs, nb);
+    if (B->threads > 1 && nprim >= PAR_BIN_MIN && B->in_top) {
+        uint32_t nch = (uint32_t)B->threads * 4;
+        binset *sets = malloc(nch * sizeof *sets);
+        if (sets) {
+            pbin p = { &j, sets, (nprim + nch - 1) / nch };
+            lzb_parallel_for(B->threads, nch, pbin_run, &p);
+            for (uint32_t c = 0; c < nch; c++)
+                bins_merge(&bs, &sets[c], nb);
+            free(sets);
+        } else {
+            bin_range(&j, t->b, t->e, &bs);
         }
+    } else {
+        bin_range(&j, t->b, t->e, &bs);
     }
     double best = HUGE_VAL;
     int best_axis = -1, best_k = 0;
@@ -274,15 +405,19 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
         fbox_empty(&acc);
         uint32_t cnt = 0;
         for (int k = nb - 1; k > 0; k--) {
-            fbox_grow_box(&acc, &bins[a][k].box);
-            cnt += bins[a][k].n;
+            fbox bb;
+            bin_box(bins, a, k, &bb);
+            fbox_grow_box(&acc, &bb);
+            cnt += bins->n[a][k];
             rcost[k] = cnt ? fbox_area(&acc) * blocks(cnt, B->p.block) : -1.0;
         }
         fbox_empty(&acc);
         cnt = 0;
         for (int k = 1; k < nb; k++) {
-            fbox_grow_box(&acc, &bins[a][k - 1].box);
-            cnt += bins[a][k - 1].n;
+            fbox bb;
+            bin_box(bins, a, k - 1, &bb);
+            fbox_grow_box(&acc, &bb);
+            cnt += bins->n[a][k - 1];
             if (cnt == 0 || cnt == nprim)
                 continue;
             double c = fbox_area(&acc) * blocks(cnt, B->p.block) + rcost[k];
@@ -306,27 +441,39 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
     /* Partition: bins below best_k go left.  In place, two pointers. */
     const int a = best_axis;
     const float cmin = t->cbounds.lo[a], sc = scale[a];
-    uint32_t i = t->b, j = t->e;
+    uint32_t i = t->b, jj = t->e;
     fbox_empty(&l->cbounds);
     fbox_empty(&r->cbounds);
-    while (i < j) {
-        const lzb_prim *pr = &B->refs[i];
-        float c[3] = { cent(pr, 0), cent(pr, 1), cent(pr, 2) };
-        if (bin_of(c[a], cmin, sc, nb) < best_k) {
+    lzb_prim *refs = B->refs;
+    for (;;) {
+        while (i < jj) {
+            float c[3] = { cent(&refs[i], 0), cent(&refs[i], 1), cent(&refs[i], 2) };
+            if (bin_of(c[a], cmin, sc, nb) >= best_k)
+                break;
             fbox_grow(&l->cbounds, c, c);
             i++;
-        } else {
-            fbox_grow(&r->cbounds, c, c);
-            j--;
-            lzb_prim tmp = B->refs[i];
-            B->refs[i] = B->refs[j];
-            B->refs[j] = tmp;
         }
+        while (i < jj) {
+            float c[3] = { cent(&refs[jj - 1], 0), cent(&refs[jj - 1], 1), cent(&refs[jj - 1], 2) };
+            if (bin_of(c[a], cmin, sc, nb) < best_k)
+                break;
+            fbox_grow(&r->cbounds, c, c);
+            jj--;
+        }
+        if (i >= jj)
+            break;
+        /* refs[i] goes right, refs[jj-1] goes left: swap them (their centroids are counted next pass). */
+        lzb_prim tmp = refs[i];
+        refs[i] = refs[jj - 1];
+        refs[jj - 1] = tmp;
     }
     fbox_empty(&l->bounds);
     fbox_empty(&r->bounds);
-    for (int k = 0; k < nb; k++)
-        fbox_grow_box(k < best_k ? &l->bounds : &r->bounds, &bins[a][k].box);
+    for (int k = 0; k < nb; k++) {
+        fbox bb;
+        bin_box(bins, a, k, &bb);
+        fbox_grow_box(k < best_k ? &l->bounds : &r->bounds, &bb);
+    }
     return i;
 }
 
@@ -388,7 +535,18 @@ typedef struct pending_ctx {
 static void build_pending(void *ctx, uint32_t i)
 {
     pending_ctx *pc = ctx;
-    build_rec(pc->B, &pc->B->pending[i], 0, &pc->arrs[i]);
+    const task *t = &pc->B->pending[i];
+    /* A subtree of n primitives has at most 2n-1 nodes: reserve that once.
+     * Large reservations are mapped lazily, so only the pages used cost. */
+    narr *a = &pc->arrs[i];
+    a->cap = 2 * (t->e - t->b) - 1;
+    a->p = malloc((size_t)a->cap * sizeof *a->p);
+    if (!a->p) {
+        a->cap = 0;
+        a->oom = 1;
+        return;
+    }
+    build_rec(pc->B, t, 0, a);
 }
 
 int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_params *p)
@@ -432,7 +590,16 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
         B.defer_below = 1024;
     narr topa;
     memset(&topa, 0, sizeof topa);
+    if (!top) {
+        topa.cap = 2 * n - 1;
+        topa.p = malloc((size_t)topa.cap * sizeof *topa.p);
+        if (!topa.p)
+            topa.cap = 0;
+    }
+    B.threads = threads;
+    B.in_top = top;
     build_rec(&B, &root, top, &topa);
+    B.in_top = 0;
     narr *arrs = NULL;
     int oom = B.oom || topa.oom;
     if (!oom && B.npending) {

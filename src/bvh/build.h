@@ -20,8 +20,10 @@
  * boxes with their ids so that partitions stream through memory).
  */
 typedef struct lzb_prim {
-    float lo[3], hi[3];
-    uint32_t id, pad;
+    float lo[3];
+    uint32_t id;
+    float hi[3];
+    uint32_t pad; /* lo and hi are loaded as 4 floats: 16-byte rows */
 } lzb_prim;
 
 #define LZB_LEAF 0x80000000u

@@ -50,6 +50,7 @@
 typedef struct node4 {
     float b[6][4];     /* [2*axis] lower, [2*axis+1] upper bound, one lane per child */
     int32_t child[4];  /* >= 0: node; < 0: leaf block ~child */
+    int32_t pad[4];    /* 128 bytes: two whole cache lines in the 64-aligned array */
 } node4;
 
 typedef struct tri4 {
@@ -90,39 +91,57 @@ static double node_area(const lzb_node *n)
     return dx * dy + dy * dz + dz * dx;
 }
 
+/* The children a 4-wide node made from binary node slot gets (the rule of collapse()). */
+static int open_children(const lzb_node *nodes, uint32_t slot, uint32_t ch[4])
+{
+    int nc = 0;
+    if (nodes[slot].b & LZB_LEAF) {
+        ch[nc++] = slot; /* a tiny mesh: the root is a leaf */
+        return nc;
+    }
+    ch[nc++] = nodes[slot].a;
+    ch[nc++] = nodes[slot].b;
+    while (nc < 4) {
+        int best = -1;
+        double ba = -1.0;
+        for (int i = 0; i < nc; i++) {
+            if (nodes[ch[i]].b & LZB_LEAF)
+                continue;
+            double ar = node_area(&nodes[ch[i]]);
+            if (ar > ba) {
+                ba = ar;
+                best = i;
+            }
+        }
+        if (best < 0)
+            break;
+        uint32_t s = ch[best];
+        for (int i = nc; i > best + 1; i--)
+            ch[i] = ch[i - 1];
+        ch[best] = nodes[s].a;
+        ch[best + 1] = nodes[s].b;
+        nc++;
+    }
+    return nc;
+}
+
+static uint32_t count_nodes4(const lzb_node *nodes, uint32_t slot)
+{
+    uint32_t ch[4], c = 1;
+    int nc = open_children(nodes, slot, ch);
+    for (int i = 0; i < nc; i++)
+        if (!(nodes[ch[i]].b & LZB_LEAF))
+            c += count_nodes4(nodes, ch[i]);
+    return c;
+}
+
 static int32_t collapse(collapse_ctx *c, uint32_t slot, int depth)
 {
     const lzb_node *nodes = c->t->nodes;
     uint32_t ch[4];
-    int nc = 0;
-    if (nodes[slot].b & LZB_LEAF) {
-        ch[nc++] = slot; /* a tiny mesh: the root is a leaf */
-    } else {
-        ch[nc++] = nodes[slot].a;
-        ch[nc++] = nodes[slot].b;
-        while (nc < 4) {
-            int best = -1;
-            double ba = -1.0;
-            for (int i = 0; i < nc; i++) {
-                if (nodes[ch[i]].b & LZB_LEAF)
-                    continue;
-                double ar = node_area(&nodes[ch[i]]);
-                if (ar > ba) {
-                    ba = ar;
-                    best = i;
-                }
-            }
-            if (best < 0)
-                break;
-            uint32_t s = ch[best];
-            for (int i = nc; i > best + 1; i--)
-                ch[i] = ch[i - 1];
-            ch[best] = nodes[s].a;
-            ch[best + 1] = nodes[s].b;
-            nc++;
-        }
-    }
+    int nc = open_children(nodes, slot, ch);
     int32_t me = (int32_t)c->a->nnodes++;
+    memset(c->a->nodes[me].pad, 0, sizeof c->a->nodes[me].pad);
     if (depth + 1 > c->a->depth)
         c->a->depth = depth + 1;
     for (int i = 0; i < 4; i++) {
@@ -250,14 +269,14 @@ lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
         free(a);
         return NULL;
     }
-    /* Binary tree of L leaves: L blocks and at most L 4-wide nodes. */
-    uint32_t cap = (t.nnodes + 1) / 2;
+    /* Binary tree of L leaves: L blocks; the 4-wide nodes are counted first. */
+    uint32_t cap = (t.nnodes + 1) / 2, cap4 = count_nodes4(t.nodes, 0);
     collapse_ctx c;
     c.t = &t;
     c.m = m;
     c.a = a;
     c.leaf_slot = malloc((size_t)cap * sizeof *c.leaf_slot);
-    a->nodes = alloc16((size_t)cap * sizeof *a->nodes);
+    a->nodes = alloc16((size_t)cap4 * sizeof *a->nodes);
     if (!c.leaf_slot || !a->nodes) {
         free(c.leaf_slot);
         free(a->nodes);
@@ -266,13 +285,6 @@ lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
         return NULL;
     }
     collapse(&c, 0, 0);
-    /* Shrink the node array to its size (copy: posix_memalign memory has no realloc). */
-    node4 *nodes = alloc16((size_t)a->nnodes * sizeof *nodes);
-    if (nodes) {
-        memcpy(nodes, a->nodes, (size_t)a->nnodes * sizeof *nodes);
-        free(a->nodes);
-        a->nodes = nodes;
-    }
     a->blocks = alloc16((size_t)a->nblocks * sizeof *a->blocks);
     if (!a->blocks) {
         free(c.leaf_slot);
@@ -412,10 +424,17 @@ static int tri_test_c(const tri4 *b, const mray *q, float tmin, float tmax, floa
         int neg = u < 0.0f || v < 0.0f || w < 0.0f;
         int pos = u > 0.0f || v > 0.0f || w > 0.0f;
         float det = u + v + w;
-        float tt = (u * (q->sz * az) + v * (q->sz * bz) + w * (q->sz * cz)) / det;
-        t[i] = tt;
-        if (!(neg && pos) && det != 0.0f && tt > tmin && tt < tmax)
+        float tt = u * (q->sz * az) + v * (q->sz * bz) + w * (q->sz * cz);
+        /* t = tt/det within (tmin, tmax), compared without dividing (as the SIMD kernel). */
+        float adet = det, st = tt;
+        if (det < 0.0f) {
+            adet = -det;
+            st = -tt;
+        }
+        if (!(neg && pos) && adet != 0.0f && st > tmin * adet && st < tmax * adet) {
             mask |= 1 << i;
+            t[i] = tt / det;
+        }
     }
     return mask;
 }
@@ -427,8 +446,8 @@ static inline int node_test_sse(const node4 *n, const mray *q, __m128 tmin, __m1
     __m128 lo = tmin, hi = tmax;
     for (int k = 0; k < 3; k++) {
         __m128 o = _mm_set1_ps(q->o[k]);
-        __m128 t0 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n->b[q->nb[k]]), o), _mm_set1_ps(q->inv[k]));
-        __m128 t1 = _mm_mul_ps(_mm_sub_ps(_mm_load_ps(n->b[q->fb[k]]), o), _mm_set1_ps(q->invf[k]));
+        __m128 t0 = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(n->b[q->nb[k]]), o), _mm_set1_ps(q->inv[k]));
+        __m128 t1 = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(n->b[q->fb[k]]), o), _mm_set1_ps(q->invf[k]));
         lo = _mm_max_ps(t0, lo); /* returns lo when t0 is NaN */
         hi = _mm_min_ps(t1, hi);
     }
@@ -441,15 +460,15 @@ static inline int tri_test_sse(const tri4 *b, const mray *q, __m128 tmin, __m128
     const int kx = q->kx, ky = q->ky, kz = q->kz;
     const __m128 ox = _mm_set1_ps(q->o[kx]), oy = _mm_set1_ps(q->o[ky]), oz = _mm_set1_ps(q->o[kz]);
     const __m128 sx = _mm_set1_ps(q->sx), sy = _mm_set1_ps(q->sy), sz = _mm_set1_ps(q->sz);
-    __m128 az = _mm_sub_ps(_mm_load_ps(b->v[0][kz]), oz);
-    __m128 bz = _mm_sub_ps(_mm_load_ps(b->v[1][kz]), oz);
-    __m128 cz = _mm_sub_ps(_mm_load_ps(b->v[2][kz]), oz);
-    __m128 ax = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[0][kx]), ox), _mm_mul_ps(sx, az));
-    __m128 ay = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[0][ky]), oy), _mm_mul_ps(sy, az));
-    __m128 bx = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[1][kx]), ox), _mm_mul_ps(sx, bz));
-    __m128 by = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[1][ky]), oy), _mm_mul_ps(sy, bz));
-    __m128 cx = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[2][kx]), ox), _mm_mul_ps(sx, cz));
-    __m128 cy = _mm_sub_ps(_mm_sub_ps(_mm_load_ps(b->v[2][ky]), oy), _mm_mul_ps(sy, cz));
+    __m128 az = _mm_sub_ps(_mm_loadu_ps(b->v[0][kz]), oz);
+    __m128 bz = _mm_sub_ps(_mm_loadu_ps(b->v[1][kz]), oz);
+    __m128 cz = _mm_sub_ps(_mm_loadu_ps(b->v[2][kz]), oz);
+    __m128 ax = _mm_sub_ps(_mm_sub_ps(_mm_loadu_ps(b->v[0][kx]), ox), _mm_mul_ps(sx, az));
+    __m128 ay = _mm_sub_ps(_mm_sub_ps(_mm_loadu_ps(b->v[0][ky]), oy), _mm_mul_ps(sy, az));
+    __m128 bx = _mm_sub_ps(_mm_sub_ps(_mm_loadu_ps(b->v[1][kx]), ox), _mm_mul_ps(sx, bz));
+    __m128 by = _mm_sub_ps(_mm_sub_ps(_mm_loadu_ps(b->v[1][ky]), oy), _mm_mul_ps(sy, bz));
+    __m128 cx = _mm_sub_ps(_mm_sub_ps(_mm_loadu_ps(b->v[2][kx]), ox), _mm_mul_ps(sx, cz));
+    __m128 cy = _mm_sub_ps(_mm_sub_ps(_mm_loadu_ps(b->v[2][ky]), oy), _mm_mul_ps(sy, cz));
     __m128 u = _mm_sub_ps(_mm_mul_ps(cx, by), _mm_mul_ps(cy, bx));
     __m128 v = _mm_sub_ps(_mm_mul_ps(ax, cy), _mm_mul_ps(ay, cx));
     __m128 w = _mm_sub_ps(_mm_mul_ps(bx, ay), _mm_mul_ps(by, ax));
@@ -462,11 +481,17 @@ static inline int tri_test_sse(const tri4 *b, const mray *q, __m128 tmin, __m128
     __m128 det = _mm_add_ps(_mm_add_ps(u, v), w);
     __m128 tt = _mm_add_ps(_mm_add_ps(_mm_mul_ps(u, _mm_mul_ps(sz, az)), _mm_mul_ps(v, _mm_mul_ps(sz, bz))),
                            _mm_mul_ps(w, _mm_mul_ps(sz, cz)));
-    tt = _mm_div_ps(tt, det);
-    __m128 ok = _mm_and_ps(_mm_cmpneq_ps(det, zero),
-                           _mm_and_ps(_mm_cmpgt_ps(tt, tmin), _mm_cmplt_ps(tt, tmax)));
-    _mm_storeu_ps(t, tt);
-    return m & _mm_movemask_ps(ok);
+    /* t = tt/det within (tmin, tmax), compared without dividing: signs flipped to det > 0. */
+    const __m128 signbit = _mm_set1_ps(-0.0f);
+    __m128 sg = _mm_and_ps(det, signbit);
+    __m128 adet = _mm_xor_ps(det, sg), st = _mm_xor_ps(tt, sg);
+    __m128 ok = _mm_and_ps(_mm_cmpneq_ps(adet, zero),
+                           _mm_and_ps(_mm_cmpgt_ps(st, _mm_mul_ps(tmin, adet)),
+                                      _mm_cmplt_ps(st, _mm_mul_ps(tmax, adet))));
+    m &= _mm_movemask_ps(ok);
+    if (m)
+        _mm_storeu_ps(t, _mm_div_ps(tt, det));
+    return m;
 }
 #endif
 
@@ -527,6 +552,26 @@ typedef struct mhit {
     double t, u, v;
 } mhit;
 
+/* Children about to be visited: start fetching all their cache lines now. */
+static inline void prefetch_child(const lz_mesh_accel *a, int32_t c)
+{
+#if defined(__GNUC__)
+    if (c >= 0) {
+        const char *p = (const char *)&a->nodes[c];
+        __builtin_prefetch(p);
+        __builtin_prefetch(p + 64);
+    } else {
+        const char *p = (const char *)&a->blocks[~c];
+        __builtin_prefetch(p);
+        __builtin_prefetch(p + 64);
+        __builtin_prefetch(p + 128);
+    }
+#else
+    (void)a;
+    (void)c;
+#endif
+}
+
 /* Shared traversal; any = 1 stops at the first hit.  Returns 1 on a hit. */
 static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhit *h)
 {
@@ -567,6 +612,7 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
                     }
                     d[j] = tn[i];
                     c[j] = n->child[i];
+                    prefetch_child(a, n->child[i]);
                 }
                 for (int i = 0; i < nc - 1 && sp < STACK_MAX; i++) {
                     st[sp] = c[i];

@@ -295,21 +295,6 @@ static double median(double *v, int n)
 
 static int g_runs = 5;
 
-/* Warm-up plus g_runs timed runs; returns the median Mrays/s. */
-static double measure(job *J, int threads, long *hits, double *sum)
-{
-    double times[64];
-    run_once(J, threads, hits, sum);
-    for (int i = 0; i < g_runs; i++) {
-        long h;
-        double s;
-        times[i] = run_once(J, threads, &h, &s);
-        if (h != *hits || s != *sum)
-            fprintf(stderr, "bench: checksums changed between runs!\n");
-    }
-    return J->nrays / median(times, g_runs) / 1e6;
-}
-
 /* ---- Embree ---- */
 
 #ifdef LZ_BENCH_EMBREE
@@ -499,49 +484,64 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
     printf("  %10s %10s", "luz/E 1T", "luz/E 2T");
 #endif
     printf("\n");
+#ifdef LZ_BENCH_EMBREE
+    const int ntr = 2;
+#else
+    const int ntr = 1;
+#endif
     for (int s = 0; s < 3; s++) {
         double mr[2][3];
-        for (int tr = T_LUZ; tr <= T_EMBREE; tr++) {
-#ifndef LZ_BENCH_EMBREE
-            if (tr == T_EMBREE)
-                break;
-#endif
-            for (int th = 1; th <= 2; th++) {
-                job J;
-                memset(&J, 0, sizeof J);
-                J.tracer = tr;
-                J.query = s == 2 ? Q_ANY : Q_CLOSEST;
-                J.coherent = s == 0;
-                J.rays = s == 0 ? prim : inc;
-                J.nrays = s == 0 ? NPRIMARY : NINCOH;
-                J.mesh = &m;
-                J.accel = acc;
+        long hits[2][3];
+        double sums[2][3];
+        for (int th = 1; th <= 2; th++) {
+            /* luz and Embree alternate run by run, so both see the same machine load. */
+            job J[2];
+            double times[2][64];
+            for (int tr = 0; tr < ntr; tr++) {
+                memset(&J[tr], 0, sizeof J[tr]);
+                J[tr].tracer = tr;
+                J[tr].query = s == 2 ? Q_ANY : Q_CLOSEST;
+                J[tr].coherent = s == 0;
+                J[tr].rays = s == 0 ? prim : inc;
+                J[tr].nrays = s == 0 ? NPRIMARY : NINCOH;
+                J[tr].mesh = &m;
+                J[tr].accel = acc;
 #ifdef LZ_BENCH_EMBREE
-                J.escene = E[th].scene;
+                J[tr].escene = E[th].scene;
 #endif
-                J.chunk_hits = ch_hits;
-                J.chunk_sum = ch_sum;
-                long hits;
-                double sum;
-                mr[tr][th] = measure(&J, th, &hits, &sum);
-                if (th == 1) {
-                    char chk[96];
-                    int ok = check_ref(name, s == 0 ? 0 : 1, hits, s == 2 ? -1.0 : sum, J.nrays, chk, sizeof chk);
-                    if (tr == T_LUZ)
-                        all_ok &= ok;
-                    printf("   %-11s %-8s %9ld %16.6f  %-34s", setname[s], tr == T_LUZ ? "luz" : "embree", hits,
-                           s == 2 ? 0.0 : sum, chk);
-                } else {
-                    printf(" %8.2f %8.2f %6.2f", mr[tr][1], mr[tr][2], mr[tr][2] / mr[tr][1]);
-#ifdef LZ_BENCH_EMBREE
-                    if (tr == T_EMBREE)
-                        printf("  %10.2f %10.2f", mr[0][1] / mr[1][1], mr[0][2] / mr[1][2]);
-#endif
-                    printf("\n");
-                }
-                fflush(stdout);
+                J[tr].chunk_hits = ch_hits;
+                J[tr].chunk_sum = ch_sum;
+                run_once(&J[tr], th, &hits[tr][th], &sums[tr][th]); /* warm-up */
             }
+            for (int r = 0; r < g_runs; r++)
+                for (int tr = 0; tr < ntr; tr++) {
+                    long h;
+                    double sm;
+                    times[tr][r] = run_once(&J[tr], th, &h, &sm);
+                    if (h != hits[tr][th] || sm != sums[tr][th])
+                        printf("   WARNING: checksums changed between runs\n");
+                }
+            for (int tr = 0; tr < ntr; tr++)
+                mr[tr][th] = J[tr].nrays / median(times[tr], g_runs) / 1e6;
         }
+        for (int tr = 0; tr < ntr; tr++) {
+            int nr = s == 0 ? NPRIMARY : NINCOH;
+            char chk[96];
+            int ok = check_ref(name, s == 0 ? 0 : 1, hits[tr][1], s == 2 ? -1.0 : sums[tr][1], nr, chk, sizeof chk);
+            if (hits[tr][1] != hits[tr][2] || sums[tr][1] != sums[tr][2]) {
+                ok = 0;
+                snprintf(chk, sizeof chk, "MISMATCH between 1 and 2 threads");
+            }
+            if (tr == T_LUZ)
+                all_ok &= ok;
+            printf("   %-11s %-8s %9ld %16.6f  %-34s", setname[s], tr == T_LUZ ? "luz" : "embree", hits[tr][1],
+                   s == 2 ? 0.0 : sums[tr][1], chk);
+            printf(" %8.2f %8.2f %6.2f", mr[tr][1], mr[tr][2], mr[tr][2] / mr[tr][1]);
+            if (tr == 1)
+                printf("  %10.2f %10.2f", mr[0][1] / mr[1][1], mr[0][2] / mr[1][2]);
+            printf("\n");
+        }
+        fflush(stdout);
     }
     printf("   build luz: %.3f s (1T) %.3f s (2T)", lbuild[1], lbuild[2]);
 #ifdef LZ_BENCH_EMBREE
