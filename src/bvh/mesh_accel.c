@@ -440,14 +440,40 @@ static int tri_test_c(const tri4 *b, const mray *q, float tmin, float tmax, floa
 }
 
 #if LZ_BVH_SSE
-static inline int node_test_sse(const node4 *n, const mray *q, __m128 tmin, __m128 tmax,
+/* The ray's values broadcast once per query. */
+typedef struct sray {
+    __m128 o[3], inv[3], invf[3];
+    __m128 ox, oy, oz, sx, sy, sz; /* permuted for the triangle test */
+    int nb[3], fb[3], kx, ky, kz;
+} sray;
+
+static void setup_sray(sray *v, const mray *q)
+{
+    for (int k = 0; k < 3; k++) {
+        v->o[k] = _mm_set1_ps(q->o[k]);
+        v->inv[k] = _mm_set1_ps(q->inv[k]);
+        v->invf[k] = _mm_set1_ps(q->invf[k]);
+        v->nb[k] = q->nb[k];
+        v->fb[k] = q->fb[k];
+    }
+    v->kx = q->kx;
+    v->ky = q->ky;
+    v->kz = q->kz;
+    v->ox = _mm_set1_ps(q->o[q->kx]);
+    v->oy = _mm_set1_ps(q->o[q->ky]);
+    v->oz = _mm_set1_ps(q->o[q->kz]);
+    v->sx = _mm_set1_ps(q->sx);
+    v->sy = _mm_set1_ps(q->sy);
+    v->sz = _mm_set1_ps(q->sz);
+}
+
+static inline int node_test_sse(const node4 *n, const sray *q, __m128 tmin, __m128 tmax,
                                 float tn[4])
 {
     __m128 lo = tmin, hi = tmax;
     for (int k = 0; k < 3; k++) {
-        __m128 o = _mm_set1_ps(q->o[k]);
-        __m128 t0 = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(n->b[q->nb[k]]), o), _mm_set1_ps(q->inv[k]));
-        __m128 t1 = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(n->b[q->fb[k]]), o), _mm_set1_ps(q->invf[k]));
+        __m128 t0 = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(n->b[q->nb[k]]), q->o[k]), q->inv[k]);
+        __m128 t1 = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(n->b[q->fb[k]]), q->o[k]), q->invf[k]);
         lo = _mm_max_ps(t0, lo); /* returns lo when t0 is NaN */
         hi = _mm_min_ps(t1, hi);
     }
@@ -455,11 +481,11 @@ static inline int node_test_sse(const node4 *n, const mray *q, __m128 tmin, __m1
     return _mm_movemask_ps(_mm_cmple_ps(lo, hi));
 }
 
-static inline int tri_test_sse(const tri4 *b, const mray *q, __m128 tmin, __m128 tmax, float t[4])
+static inline int tri_test_sse(const tri4 *b, const sray *q, __m128 tmin, __m128 tmax, float t[4])
 {
     const int kx = q->kx, ky = q->ky, kz = q->kz;
-    const __m128 ox = _mm_set1_ps(q->o[kx]), oy = _mm_set1_ps(q->o[ky]), oz = _mm_set1_ps(q->o[kz]);
-    const __m128 sx = _mm_set1_ps(q->sx), sy = _mm_set1_ps(q->sy), sz = _mm_set1_ps(q->sz);
+    const __m128 ox = q->ox, oy = q->oy, oz = q->oz;
+    const __m128 sx = q->sx, sy = q->sy, sz = q->sz;
     __m128 az = _mm_sub_ps(_mm_loadu_ps(b->v[0][kz]), oz);
     __m128 bz = _mm_sub_ps(_mm_loadu_ps(b->v[1][kz]), oz);
     __m128 cz = _mm_sub_ps(_mm_loadu_ps(b->v[2][kz]), oz);
@@ -552,6 +578,20 @@ typedef struct mhit {
     double t, u, v;
 } mhit;
 
+static inline int lowest_bit(int m)
+{
+#if defined(__GNUC__)
+    return __builtin_ctz((unsigned)m);
+#else
+    int i = 0;
+    while (!(m & 1)) {
+        m >>= 1;
+        i++;
+    }
+    return i;
+#endif
+}
+
 /* Children about to be visited: start fetching all their cache lines now. */
 static inline void prefetch_child(const lz_mesh_accel *a, int32_t c)
 {
@@ -584,6 +624,9 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
 #if LZ_BVH_SSE
     const int simd = !force_portable;
     const __m128 vtmin = _mm_set1_ps(tmin);
+    sray sq;
+    if (simd)
+        setup_sray(&sq, q);
 #endif
     for (;;) {
         if (cur >= 0) {
@@ -592,18 +635,50 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
             int mask;
 #if LZ_BVH_SSE
             if (simd)
-                mask = node_test_sse(n, q, vtmin, _mm_set1_ps(tmax), tn);
+                mask = node_test_sse(n, &sq, vtmin, _mm_set1_ps(tmax), tn);
             else
 #endif
                 mask = node_test_c(n, q, tmin, tmax, tn);
             if (mask) {
-                /* Nearest child next, the others pushed farthest first. */
+                /* Nearest child next, the others pushed farthest first.  One and two
+                 * children (most nodes) take short paths. */
+                int i0 = lowest_bit(mask);
+                mask &= mask - 1;
+                int32_t c0 = n->child[i0];
+                if (!mask) {
+                    cur = c0;
+                    continue;
+                }
+                int i1 = lowest_bit(mask);
+                mask &= mask - 1;
+                int32_t c1 = n->child[i1];
+                prefetch_child(a, c0);
+                prefetch_child(a, c1);
+                if (!mask && sp < STACK_MAX) {
+                    if (tn[i0] <= tn[i1]) {
+                        st[sp] = c1;
+                        sd[sp] = tn[i1];
+                        cur = c0;
+                    } else {
+                        st[sp] = c0;
+                        sd[sp] = tn[i0];
+                        cur = c1;
+                    }
+                    sp++;
+                    continue;
+                }
                 int32_t c[4];
                 float d[4];
-                int nc = 0;
-                for (int i = 0; i < 4; i++) {
-                    if (!(mask & (1 << i)))
-                        continue;
+                int nc = 2;
+                if (tn[i0] <= tn[i1]) {
+                    c[0] = c1, d[0] = tn[i1], c[1] = c0, d[1] = tn[i0];
+                } else {
+                    c[0] = c0, d[0] = tn[i0], c[1] = c1, d[1] = tn[i1];
+                }
+                while (mask) {
+                    int i = lowest_bit(mask);
+                    mask &= mask - 1;
+                    prefetch_child(a, n->child[i]);
                     int j = nc++;
                     while (j > 0 && d[j - 1] < tn[i]) {
                         d[j] = d[j - 1];
@@ -612,7 +687,6 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
                     }
                     d[j] = tn[i];
                     c[j] = n->child[i];
-                    prefetch_child(a, n->child[i]);
                 }
                 for (int i = 0; i < nc - 1 && sp < STACK_MAX; i++) {
                     st[sp] = c[i];
@@ -628,7 +702,7 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
             int mask;
 #if LZ_BVH_SSE
             if (simd)
-                mask = tri_test_sse(b, q, vtmin, _mm_set1_ps(tmax), t);
+                mask = tri_test_sse(b, &sq, vtmin, _mm_set1_ps(tmax), t);
             else
 #endif
                 mask = tri_test_c(b, q, tmin, tmax, t);

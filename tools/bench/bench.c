@@ -165,7 +165,15 @@ typedef struct job {
     long *chunk_hits;
     double *chunk_sum;
     int next;
+    double cpu; /* CPU seconds of all tracing threads in the last run */
 } job;
+
+static double thread_cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
 
 static void trace_chunk(job *J, int c)
 {
@@ -251,12 +259,23 @@ static void *worker(void *arg)
     _mm_setcsr(_mm_getcsr() | 0x8040); /* FTZ and DAZ, as RAYS.md */
 #endif
     int nchunks = (J->nrays + CHUNK - 1) / CHUNK;
+    double c0 = thread_cpu();
     for (;;) {
         int c = __atomic_fetch_add(&J->next, 1, __ATOMIC_RELAXED);
         if (c >= nchunks)
             break;
         trace_chunk(J, c);
     }
+    double dc = thread_cpu() - c0;
+    /* Doubles have no atomic add in C99: a CAS loop on the bits. */
+    uint64_t old, nw;
+    do {
+        old = __atomic_load_n((uint64_t *)&J->cpu, __ATOMIC_RELAXED);
+        double v;
+        memcpy(&v, &old, sizeof v);
+        v += dc;
+        memcpy(&nw, &v, sizeof nw);
+    } while (!__atomic_compare_exchange_n((uint64_t *)&J->cpu, &old, nw, 0, __ATOMIC_RELAXED, __ATOMIC_RELAXED));
     return NULL;
 }
 
@@ -265,6 +284,7 @@ static double run_once(job *J, int threads, long *hits, double *sum)
 {
     pthread_t tid[16];
     J->next = 0;
+    J->cpu = 0;
     double t0 = now();
     for (int i = 0; i < threads; i++)
         pthread_create(&tid[i], NULL, worker, J);
@@ -483,6 +503,7 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
 #ifdef LZ_BENCH_EMBREE
     printf("  %10s %10s", "luz/E 1T", "luz/E 2T");
 #endif
+    printf("   %8s %8s", "1T Mr/cpu-s", "luz/E");
     printf("\n");
 #ifdef LZ_BENCH_EMBREE
     const int ntr = 2;
@@ -490,13 +511,13 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
     const int ntr = 1;
 #endif
     for (int s = 0; s < 3; s++) {
-        double mr[2][3];
+        double mr[2][3], mc[2][3];
         long hits[2][3];
         double sums[2][3];
         for (int th = 1; th <= 2; th++) {
             /* luz and Embree alternate run by run, so both see the same machine load. */
             job J[2];
-            double times[2][64];
+            double times[2][64], cpus[2][64];
             for (int tr = 0; tr < ntr; tr++) {
                 memset(&J[tr], 0, sizeof J[tr]);
                 J[tr].tracer = tr;
@@ -518,11 +539,14 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
                     long h;
                     double sm;
                     times[tr][r] = run_once(&J[tr], th, &h, &sm);
+                    cpus[tr][r] = J[tr].cpu;
                     if (h != hits[tr][th] || sm != sums[tr][th])
                         printf("   WARNING: checksums changed between runs\n");
                 }
-            for (int tr = 0; tr < ntr; tr++)
+            for (int tr = 0; tr < ntr; tr++) {
                 mr[tr][th] = J[tr].nrays / median(times[tr], g_runs) / 1e6;
+                mc[tr][th] = J[tr].nrays / median(cpus[tr], g_runs) / 1e6 * th;
+            }
         }
         for (int tr = 0; tr < ntr; tr++) {
             int nr = s == 0 ? NPRIMARY : NINCOH;
@@ -539,6 +563,11 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
             printf(" %8.2f %8.2f %6.2f", mr[tr][1], mr[tr][2], mr[tr][2] / mr[tr][1]);
             if (tr == 1)
                 printf("  %10.2f %10.2f", mr[0][1] / mr[1][1], mr[0][2] / mr[1][2]);
+            else if (ntr == 2)
+                printf("  %21s", "");
+            printf("   %8.2f", mc[tr][1]);
+            if (tr == 1)
+                printf(" %8.2f", mc[0][1] / mc[1][1]);
             printf("\n");
         }
         fflush(stdout);
@@ -595,7 +624,8 @@ int main(int argc, char **argv)
     printf("Embree not found at build time: luz figures only.\n");
 #endif
     printf("Note: the machine's cores are shared with other jobs: absolute figures are noisy,\n"
-           "compare the ratios measured in the same run.\n\n");
+           "compare the ratios measured in the same run.  Mr/s is wall time as RAYS.md; Mr/cpu-s\n"
+           "divides by the tracing threads' CPU time instead (less sensitive to other jobs).\n\n");
     const char *meshes[3] = { "bun_zipper", "dragon_vrip_res2", "san-miguel-architecture" };
     int ok = 1;
     for (int i = 0; i < 3; i++) {
