@@ -619,6 +619,7 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
     float sd[STACK_MAX];
     int sp = 0, found = 0;
     int32_t cur = 0;
+
     const float tmin = p->tmin > 0 ? lzb_round_down(p->tmin) : (float)p->tmin;
     float tmax = lzb_round_up(p->tmax);
 #if LZ_BVH_SSE
@@ -654,6 +655,22 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
                 int32_t c1 = n->child[i1];
                 prefetch_child(a, c0);
                 prefetch_child(a, c1);
+                if (any) {
+                    /* Any hit: nothing is culled by distance before the first hit, so
+                     * sorting buys little; storage order, the first child next. */
+                    st[sp] = c1;
+                    sd[sp] = tn[i1];
+                    sp++;
+                    while (mask) {
+                        int i = lowest_bit(mask);
+                        mask &= mask - 1;
+                        st[sp] = n->child[i];
+                        sd[sp] = tn[i];
+                        sp++;
+                    }
+                    cur = c0;
+                    continue;
+                }
                 if (!mask && sp < STACK_MAX) {
                     if (tn[i0] <= tn[i1]) {
                         st[sp] = c1;

@@ -402,11 +402,36 @@ static int read_element(ply *P, elem *e)
             return 1;
         }
     }
+    /* Fast path: binary faces that are only a list of 32-bit indices, while they are triangles. */
+    uint64_t first = 0;
+    if (P->format && e->kind == E_FACE && e->nprops == 1 && e->props[0].role == R_INDICES &&
+        tsize[e->props[0].count_type] == 1 && (e->props[0].type == T_I32 || e->props[0].type == T_U32) &&
+        P->verts_read) {
+        const unsigned char *src = P->buf;
+        size_t pos = P->pos;
+        uint32_t *t = (uint32_t *)P->tris.p + P->tris.n;
+        const uint64_t nv = P->nverts_known;
+        for (; first < e->count; first++) {
+            if (P->len - pos < 13 || src[pos] != 3)
+                break; /* not a triangle, or the end: the general loop says what */
+            uint32_t i0 = (uint32_t)rd_uint(src + pos + 1, 4, be), i1 = (uint32_t)rd_uint(src + pos + 5, 4, be),
+                     i2 = (uint32_t)rd_uint(src + pos + 9, 4, be);
+            if (i0 >= nv || i1 >= nv || i2 >= nv)
+                break; /* the general loop reports it */
+            t[0] = i0;
+            t[1] = i1;
+            t[2] = i2;
+            t += 3;
+            pos += 13;
+        }
+        P->tris.n += 3 * (size_t)first;
+        P->pos = pos;
+    }
     uint32_t poly_small[64];
     uint32_t *poly = poly_small;
     size_t poly_cap = 64;
     int ok = 1;
-    for (uint64_t i = 0; i < e->count && ok; i++) {
+    for (uint64_t i = first; i < e->count && ok; i++) {
         for (int k = 0; k < e->nprops; k++) {
             const prop *pr = &e->props[k];
             double v;
