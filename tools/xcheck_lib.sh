@@ -1,0 +1,145 @@
+# SPDX-License-Identifier: MIT
+# xcheck_lib.sh - shell functions shared by tools/crosscheck.sh and tools/povcheck.
+#
+# Sourced, not run. Renders one scene with POV-Ray and with luz using the command lines
+# of povray-semantics.md ("Command lines": -A -D -GA +FP16 File_Gamma=1.0 +WT1; one
+# thread keeps POV-Ray's shadow cache of section 6.3 reproducible), times both renders,
+# compares them with build/tools/imgdiff and writes the HTML fragments of the reports.
+# POSIX sh; the only non-POSIX bits used are `date +%N` (falls back to whole seconds).
+#
+# Overridable from the environment:
+#   LUZ      the luz binary            (default build/luz)
+#   IMGDIFF  the image comparison tool (default build/tools/imgdiff)
+#   POVRAY   the POV-Ray binary        (default povray)
+#   LUZ_THREADS  luz's -t value        (default 1: scenes already run in parallel)
+
+: "${LUZ:=build/luz}"
+: "${IMGDIFF:=build/tools/imgdiff}"
+: "${POVRAY:=povray}"
+: "${LUZ_THREADS:=1}"
+
+# Milliseconds since the epoch (whole seconds * 1000 where %N is not supported).
+xc_now_ms() {
+    t=$(date +%s%N 2>/dev/null)
+    case $t in
+    *N*|'') echo $(( $(date +%s) * 1000 )) ;;
+    *) echo $(( t / 1000000 )) ;;
+    esac
+}
+
+# "1234" ms -> "1.23s"
+xc_fmt_ms() {
+    case $1 in
+    ''|-) echo "-" ;;
+    *[!0-9]*) echo "$1" ;;
+    *) awk -v m="$1" 'BEGIN { printf "%.2fs", m / 1000 }' ;;
+    esac
+}
+
+# True if POV-Ray can be run.
+xc_have_povray() {
+    command -v "$POVRAY" >/dev/null 2>&1
+}
+
+# The POV-Ray version string, e.g. "3.7.0.10.unofficial".
+xc_povray_version() {
+    "$POVRAY" --version 2>&1 | awk '/^POV-Ray [0-9]/ { print $2; exit }'
+}
+
+# xc_render_pov SCENE OUT W H OPTS LOG: POV-Ray's reference command line.
+# OPTS is "-" or a comma-separated list of extra POV-Ray options (no spaces).
+# Sets XC_MS to the wall-clock time in ms; returns POV-Ray's exit status.
+xc_render_pov() {
+    _sc=$1 _out=$2 _w=$3 _h=$4 _opts=$5 _log=$6
+    _extra=
+    if [ "$_opts" != "-" ] && [ -n "$_opts" ]; then
+        _extra=$(echo "$_opts" | tr ',' ' ')
+    fi
+    _dir=$(dirname "$_sc")
+    rm -f "$_out"
+    _t0=$(xc_now_ms)
+    # shellcheck disable=SC2086
+    "$POVRAY" +I"$_sc" +O"$_out" +W"$_w" +H"$_h" -A -D -GA +FP16 File_Gamma=1.0 +WT1 \
+        +L"$_dir" $_extra >"$_log" 2>&1
+    _st=$?
+    _t1=$(xc_now_ms)
+    XC_MS=$((_t1 - _t0))
+    if [ $_st -eq 0 ] && [ ! -s "$_out" ]; then
+        echo "povray wrote no image" >>"$_log"
+        _st=1
+    fi
+    return $_st
+}
+
+# xc_render_luz SCENE OUT W H LOG: luz's equivalent command line (16-bit linear PPM).
+# Sets XC_MS; returns luz's exit status (127 if the binary is missing).
+xc_render_luz() {
+    _sc=$1 _out=$2 _w=$3 _h=$4 _log=$5
+    rm -f "$_out"
+    if [ ! -x "$LUZ" ]; then
+        echo "luz binary '$LUZ' not found (run make)" >"$_log"
+        XC_MS=-
+        return 127
+    fi
+    _t0=$(xc_now_ms)
+    "$LUZ" "$_sc" -o "$_out" -W "$_w" -H "$_h" --bits 16 --linear -q -t "$LUZ_THREADS" \
+        >"$_log" 2>&1
+    _st=$?
+    _t1=$(xc_now_ms)
+    XC_MS=$((_t1 - _t0))
+    if [ $_st -eq 0 ] && [ ! -s "$_out" ]; then
+        echo "luz wrote no image" >>"$_log"
+        _st=1
+    fi
+    return $_st
+}
+
+# xc_strip_ppm IN OUT: copy a binary PPM without its '#' comment lines (POV-Ray puts the
+# software name and the render date there), so committed references are reproducible.
+xc_strip_ppm() {
+    _hl=$(awk '/^#/ { next } { n += NF } n >= 4 { print NR; exit }' "$1" 2>/dev/null)
+    [ -n "$_hl" ] || return 1
+    { head -n "$_hl" "$1" | grep -v '^#'; tail -n +"$((_hl + 1))" "$1"; } >"$2"
+}
+
+# Escape text for HTML.
+xc_html_escape() {
+    sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g' -e 's/"/\&quot;/g'
+}
+
+# The first few lines of a log, for the report.
+xc_log_head() {
+    [ -f "$1" ] && grep -v '^[[:space:]]*$' "$1" | grep -iv 'rendered [0-9]* of' | head -n "${2:-6}"
+}
+
+# Shared CSS of the HTML reports.
+xc_html_style() {
+    cat <<'EOF'
+<style>
+body { font-family: sans-serif; margin: 1em; background: #fafafa; color: #222; }
+h1 { font-size: 1.4em; }
+.summary { font-size: 1.1em; margin-bottom: 1em; }
+.scene { border: 2px solid #ccc; border-radius: 6px; margin: 0 0 1em 0; padding: 0.5em 0.8em; background: #fff; }
+.scene.FAIL { border-color: #d33; background: #fff4f4; }
+.scene.PASS { border-color: #6b6; }
+.badge { display: inline-block; padding: 0.1em 0.5em; border-radius: 4px; color: #fff; font-weight: bold; }
+.badge.PASS { background: #393; } .badge.FAIL { background: #c22; }
+.imgs { display: flex; flex-wrap: wrap; gap: 8px; }
+figure { margin: 0; } figcaption { font-size: 0.85em; color: #555; text-align: center; }
+img { image-rendering: pixelated; border: 1px solid #999; background: #000; }
+code, pre { font-size: 0.85em; } pre { white-space: pre-wrap; background: #f0f0f0; padding: 0.3em; }
+table.idx td { padding: 0 0.6em; } a { color: #036; }
+</style>
+EOF
+}
+
+# xc_img_cell FILE CAPTION W H: one image (or a placeholder when the file is missing).
+xc_img_cell() {
+    if [ -f "$_xc_dir/$1" ]; then
+        printf '<figure><a href="%s"><img src="%s" width="%s" height="%s" alt="%s"></a><figcaption>%s</figcaption></figure>\n' \
+            "$1" "$1" "$3" "$4" "$2" "$2"
+    else
+        printf '<figure><div style="width:%spx;height:%spx;border:1px dashed #c22;display:flex;align-items:center;justify-content:center">no image</div><figcaption>%s</figcaption></figure>\n' \
+            "$3" "$4" "$2"
+    fi
+}
