@@ -107,9 +107,15 @@ xc_html_escape() {
     sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g' -e 's/"/\&quot;/g'
 }
 
-# The first few lines of a log, for the report.
+# The telling lines of a log, for the report: error/warning lines (POV-Ray's banner is
+# long), else the first lines.
 xc_log_head() {
-    [ -f "$1" ] && grep -v '^[[:space:]]*$' "$1" | grep -iv 'rendered [0-9]* of' | head -n "${2:-6}"
+    [ -f "$1" ] || return 0
+    if grep -q ' line [0-9]*:\|[Ee]rror[: ]\|Fatal error' "$1"; then
+        grep -A2 ' line [0-9]*:\|[Ee]rror[: ]\|Fatal error' "$1" | grep -v '^[[:space:]]*$\|^--$' | head -n "${2:-6}"
+    else
+        grep -v '^[[:space:]]*$' "$1" | grep -iv 'rendered [0-9]* of' | head -n "${2:-6}"
+    fi
 }
 
 # Shared CSS of the HTML reports.

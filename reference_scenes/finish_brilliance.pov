@@ -1,0 +1,12 @@
+// finish_brilliance: brilliance 4: (N.L)^brilliance (section 2.1).
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 0.6, -4> look_at <0, 0, 0> right x*image_width/image_height }
+background { rgb <0.05, 0.05, 0.1> }
+light_source { <-3, 4, -4>, rgb 1 }
+light_source { <4, 1, -2>, rgb <0.3, 0.3, 0.4> }
+sphere { <0, 0, 0>, 1.1
+  pigment { rgb <0.9, 0.5, 0.2> }
+  finish { ambient 0 diffuse 0.9 brilliance 4 }
+}
+plane { y, -1.1 pigment { rgb 0.5 } finish { ambient 0.05 diffuse 0.5 } }
