@@ -9,7 +9,7 @@ light_source {
   <-1.2, 4, -0.8>, rgb 1
   area_light <2.4, 0, 0>, <0, 0, 1.6>, 6, 6 circular
 }
-plane { y, 0 pigment { rgb 0.85 } }
+plane { y, -0.01 pigment { rgb 0.85 } }
 box { <-0.5, 0, -0.5>, <0.5, 1.5, 0.5> rotate y*25 translate <0.3, 0, 0.2> pigment { rgb <0.9, 0.4, 0.3> } }
 disc { <-1.6, 1.2, 0.2>, y, 0.5 pigment { rgb <0.3, 0.5, 0.9> } }
 box { <1.2, 0, -1.6>, <1.5, 2.2, -1.3> pigment { rgb <0.4, 0.8, 0.4> } }

@@ -9,6 +9,6 @@ camera {
   up y
 }
 light_source { <-3, 6, -6>, rgb 1 }
-plane { y, 0 pigment { checker rgb 0.9 rgb <0.1, 0.4, 0.1> } }
+plane { y, -0.01 pigment { checker rgb 0.9 rgb <0.1, 0.4, 0.1> } }
 sphere { <0, 1, 0>, 1 pigment { rgb <0.7, 0.2, 0.8> } }
 sphere { <-2.5, 0.5, 2>, 0.5 pigment { rgb <0.2, 0.8, 0.8> } }

@@ -9,6 +9,6 @@ camera {
   look_at <0, 0.7, 0>
 }
 light_source { <3, 5, -4>, rgb 1 }
-plane { y, 0 pigment { checker rgb 1 rgb 0.1 } }
+plane { y, -0.01 pigment { checker rgb 1 rgb 0.1 } }
 sphere { <-1.5, 0.7, 0>, 0.7 pigment { rgb <1, 0.2, 0.2> } }
 box { <0.8, 0, -0.4>, <2.0, 1.2, 0.4> pigment { rgb <0.2, 0.3, 1> } }

@@ -9,4 +9,4 @@ sphere { <0, 0, 0>, 1.1
   pigment { rgb <0.2, 0.6, 0.9> }
   finish { ambient 0 diffuse 0.7 brilliance 0.3 }
 }
-plane { y, -1.1 pigment { rgb 0.5 } finish { ambient 0.05 diffuse 0.5 } }
+plane { y, -1.12 pigment { rgb 0.5 } finish { ambient 0.05 diffuse 0.5 } }

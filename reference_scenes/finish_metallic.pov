@@ -9,4 +9,4 @@ sphere { <0, 0, 0>, 1.1
   pigment { rgb <0.9, 0.6, 0.1> }
   finish { ambient 0.05 diffuse 0.3 phong 0.8 phong_size 30 specular 0.6 roughness 0.05 metallic }
 }
-plane { y, -1.1 pigment { rgb 0.5 } finish { ambient 0.05 diffuse 0.5 } }
+plane { y, -1.12 pigment { rgb 0.5 } finish { ambient 0.05 diffuse 0.5 } }

@@ -9,4 +9,4 @@ sphere { <0, 0, 0>, 1.1
   pigment { rgb <0.2, 0.3, 0.8> }
   finish { ambient 0.1 diffuse 0.6 phong 1 phong_size 200 }
 }
-plane { y, -1.1 pigment { rgb 0.5 } finish { ambient 0.05 diffuse 0.5 } }
+plane { y, -1.12 pigment { rgb 0.5 } finish { ambient 0.05 diffuse 0.5 } }

@@ -9,4 +9,4 @@ sphere { <0, 0, 0>, 1.1
   pigment { rgb <0.9, 0.5, 0.2> }
   finish { ambient 0 diffuse 0 specular 0.8 roughness 0.02 }
 }
-plane { y, -1.1 pigment { rgb 0.5 } finish { ambient 0.05 diffuse 0.5 } }
+plane { y, -1.12 pigment { rgb 0.5 } finish { ambient 0.05 diffuse 0.5 } }

@@ -9,4 +9,4 @@ sphere { <0, 0, 0>, 1.1
   pigment { rgb <0.5, 0.9, 0.3> }
   finish { ambient 0.1 diffuse 0.5 specular 0.6 roughness 0.2 }
 }
-plane { y, -1.1 pigment { rgb 0.5 } finish { ambient 0.05 diffuse 0.5 } }
+plane { y, -1.12 pigment { rgb 0.5 } finish { ambient 0.05 diffuse 0.5 } }

@@ -4,7 +4,7 @@
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 5, -7> look_at <0, 0, 0> right x*image_width/image_height }
 light_source { <-4, 8, -5>, rgb 1 }
-plane { y, 0 pigment { rgb 0.7 } }
+plane { y, -0.01 pigment { rgb 0.7 } }
 #declare Cols = array[3] { rgb <0.9, 0.2, 0.2>, rgb <0.2, 0.8, 0.3>, rgb <0.2, 0.3, 0.9> };
 #macro Ball(P, R, Col)
   sphere { P, R pigment { color Col } finish { phong 0.5 } }

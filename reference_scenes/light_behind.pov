@@ -7,6 +7,6 @@ camera { location <0, 3, -5> look_at <0, 0.5, 0> right x*image_width/image_heigh
 light_source { <0, -2, 0>, rgb 1 }
 light_source { <2, 0.5, 0>, rgb <1, 0.5, 0.2> }
 light_source { <-4, 5, -6>, rgb 0.4 }
-plane { y, 0 pigment { checker rgb 0.8 rgb 0.4 } finish { phong 0.5 } }
+plane { y, -0.01 pigment { checker rgb 0.8 rgb 0.4 } finish { phong 0.5 } }
 box { <1.5, 0.01, -0.5>, <2.5, 1, 0.5> pigment { rgb <0.4, 0.8, 0.4> } finish { phong 0.9 } }
 sphere { <-1, 0.8, 0>, 0.8 pigment { rgb <0.9, 0.4, 0.4> } finish { phong 0.9 } }

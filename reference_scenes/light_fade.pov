@@ -5,5 +5,5 @@ global_settings { assumed_gamma 1.0 }
 camera { location <0, 3, -6> look_at <0, 0, 2> right x*image_width/image_height }
 light_source { <-1.5, 1, 0>, rgb <1, 0.8, 0.6> fade_distance 2 fade_power 2 }
 light_source { <2, 0.5, 4>, rgb <0.4, 0.6, 1> fade_distance 1.5 fade_power 1 }
-plane { y, 0 pigment { rgb 0.9 } finish { ambient 0 } }
+plane { y, -0.01 pigment { rgb 0.9 } finish { ambient 0 } }
 sphere { <0, 0.5, 1.5>, 0.5 pigment { rgb 0.9 } finish { ambient 0 } }

@@ -6,5 +6,5 @@ light_source {
   <0, 6, 0>, rgb 1
   spotlight point_at <0.5, 0, 0.5> radius 15 falloff 25
 }
-plane { y, 0 pigment { rgb 0.9 } }
+plane { y, -0.01 pigment { rgb 0.9 } }
 sphere { <0.5, 0.6, 0.5>, 0.6 pigment { rgb <0.9, 0.4, 0.4> } }

@@ -8,6 +8,6 @@ light_source {
   spotlight point_at <0.5, 0.5, 1.5> radius 20 falloff 40 tightness 20
 }
 light_source { <2, 3, -8>, rgb 0.1 shadowless }
-plane { y, 0 pigment { rgb 0.8 } }
-plane { -z, -2 pigment { rgb <0.7, 0.8, 0.9> } }
+plane { y, -0.01 pigment { rgb 0.8 } }
+plane { -z, -2.01 pigment { rgb <0.7, 0.8, 0.9> } }
 box { <0, 0, 0.5>, <1, 1, 1.5> rotate y*20 pigment { rgb <0.9, 0.8, 0.3> } }

@@ -5,7 +5,7 @@ global_settings { assumed_gamma 1.0 }
 camera { location <0, 2.5, -5> look_at <0, 0.7, 0> right x*image_width/image_height }
 light_source { <-3, 6, -5>, rgb 1 }
 light_source { <4, 3, -2>, rgb 0.3 }
-plane { y, 0 pigment { rgb 0.7 } }
+plane { y, -0.01 pigment { rgb 0.7 } }
 #declare Pyramid = mesh {
   triangle { <-1, 0, -1>, <1, 0, -1>, <0, 1.5, 0> }
   triangle { <1, 0, -1>, <1, 0, 1>, <0, 1.5, 0> }

@@ -4,7 +4,7 @@
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 1.5, -4> look_at <0, 0.8, 0> right x*image_width/image_height }
 light_source { <-3, 5, -5>, rgb 1 }
-plane { y, 0 pigment { rgb 0.6 } }
+plane { y, -0.01 pigment { rgb 0.6 } }
 smooth_triangle {
   <-2, 0.2, 0>, <-1, 0.5, -1>,
   <0, 0.2, 0>, <1, 0.5, -2>,

@@ -4,7 +4,7 @@
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 3, -6> look_at <0, 0.8, 0> right x*image_width/image_height }
 light_source { <-4, 6, -5>, rgb 1 }
-plane { y, 0 pigment { checker rgb 0.8 rgb 0.5 } }
+plane { y, -0.01 pigment { checker rgb 0.8 rgb 0.5 } }
 #declare Snowman = union {
   sphere { <0, 0.5, 0>, 0.5 }
   sphere { <0, 1.2, 0>, 0.35 }

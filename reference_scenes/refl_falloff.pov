@@ -4,7 +4,7 @@ global_settings { assumed_gamma 1.0 }
 camera { location <0, 1.6, -5> look_at <0, 0.8, 0> right x*image_width/image_height }
 background { rgb <0.3, 0.5, 0.8> }
 light_source { <-4, 6, -5>, rgb 1 }
-plane { y, 0 pigment { checker rgb 0.9 rgb <0.1, 0.1, 0.1> } }
+plane { y, -0.01 pigment { checker rgb 0.9 rgb <0.1, 0.1, 0.1> } }
 sphere { <-2.2, 0.5, 1.5>, 0.5 pigment { rgb <0.9, 0.2, 0.2> } }
 box { <1.6, 0, 1>, <2.4, 1.6, 1.8> pigment { rgb <0.2, 0.8, 0.3> } }
 sphere { <0, 1, 0>, 1

@@ -1,5 +1,5 @@
 // refr_fresnel_inplane: fresnel glass with the camera inside the back-wall plane
-// (plane { z, 3 }: inside z < 3). Primary rays start with that plane in their interior
+// (plane { z, 3.01 }: inside z < 3.01). Primary rays start with that plane in their interior
 // list, so every internal reflection in the glass gets n = 1, F = 0, refl = min: the
 // POV-Ray 3.7 ComputeRelativeIOR bug of section 4.4, reproduced on purpose.
 #version 3.7;
@@ -7,8 +7,8 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 camera { location <0, 1.2, -4> look_at <0, 1, 0> right x*image_width/image_height }
 background { rgb <0.2, 0.3, 0.5> }
 light_source { <-3, 6, -5>, rgb 1 }
-plane { z, 3 pigment { checker rgb <0.9, 0.8, 0.2> rgb <0.1, 0.1, 0.4> } }
-plane { y, 0 pigment { checker rgb 0.9 rgb 0.2 scale 0.5 } }
+plane { z, 3.01 pigment { checker rgb <0.9, 0.8, 0.2> rgb <0.1, 0.1, 0.4> } }
+plane { y, -0.01 pigment { checker rgb 0.9 rgb 0.2 scale 0.5 } }
 sphere { <0, 1, 0>, 1
   pigment { rgbf <1, 1, 1, 1> }
   finish { ambient 0 diffuse 0 reflection { 0.15, 1 fresnel on } }

@@ -1,13 +1,13 @@
 // refr_fresnel_noplane: the same scene as refr_fresnel_inplane, but the back wall is
-// plane { -z, -3 } (the same surface, inside z > 3), so the camera is inside nothing and
+// plane { -z, -3.01 } (the same surface, inside z > 3.01), so the camera is inside nothing and
 // internal reflections get the true Fresnel value n = 1/ior (section 4.4).
 #version 3.7;
 global_settings { assumed_gamma 1.0 max_trace_level 8 }
 camera { location <0, 1.2, -4> look_at <0, 1, 0> right x*image_width/image_height }
 background { rgb <0.2, 0.3, 0.5> }
 light_source { <-3, 6, -5>, rgb 1 }
-plane { -z, -3 pigment { checker rgb <0.9, 0.8, 0.2> rgb <0.1, 0.1, 0.4> } }
-plane { y, 0 pigment { checker rgb 0.9 rgb 0.2 scale 0.5 } }
+plane { -z, -3.01 pigment { checker rgb <0.9, 0.8, 0.2> rgb <0.1, 0.1, 0.4> } }
+plane { y, -0.01 pigment { checker rgb 0.9 rgb 0.2 scale 0.5 } }
 sphere { <0, 1, 0>, 1
   pigment { rgbf <1, 1, 1, 1> }
   finish { ambient 0 diffuse 0 reflection { 0.15, 1 fresnel on } }

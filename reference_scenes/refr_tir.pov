@@ -6,7 +6,7 @@ global_settings { assumed_gamma 1.0 max_trace_level 10 }
 camera { location <0, 2, -6> look_at <0, 1, 0> right x*image_width/image_height }
 background { rgb <0.3, 0.4, 0.7> }
 light_source { <-4, 7, -5>, rgb 1 }
-plane { y, 0 pigment { checker rgb <0.9, 0.9, 0.2> rgb <0.1, 0.2, 0.5> scale 0.5 } }
+plane { y, -0.01 pigment { checker rgb <0.9, 0.9, 0.2> rgb <0.1, 0.2, 0.5> scale 0.5 } }
 box { <-1, -1, -1>, <1, 1, 1>
   rotate <35, 45, 0> translate <0, 1.7, 0>
   pigment { rgbf <0.9, 1, 0.95, 0.95> }

@@ -8,7 +8,7 @@ camera { location <1.4, 1.6, -3.6> look_at <0, 0.75, 0> right x*image_width/imag
 background { rgb <0.5, 0.6, 0.8> }
 light_source { <-3, 5, -4>, rgb 1 }
 light_source { <3, 2, -3>, rgb 0.25 shadowless }
-plane { y, 0 pigment { checker rgb 0.85 rgb <0.35, 0.5, 0.3> scale 0.4 } }
+plane { y, -0.01 pigment { checker rgb 0.85 rgb <0.35, 0.5, 0.3> scale 0.4 } }
 object { Spot_Mesh
   translate y*0.736784 rotate y*-140
   pigment { rgb <0.95, 0.85, 0.75> }

@@ -6,7 +6,7 @@ global_settings { assumed_gamma 1.0 max_trace_level 6 }
 camera { location <0.4, 1.6, -3.6> look_at <0.1, 0.6, 0> right x*image_width/image_height angle 55 }
 background { rgb <0.6, 0.7, 0.85> }
 light_source { <-2, 5, -3>, rgb 1 area_light <1, 0, 0>, <0, 0, 1>, 4, 4 }
-plane { y, 0 pigment { checker rgb 0.9 rgb 0.3 scale 0.5 } }
+plane { y, -0.01 pigment { checker rgb 0.9 rgb 0.3 scale 0.5 } }
 object { Spot_Mesh
   translate y*0.736784 rotate y*-150 translate <-0.3, 0, 0.4>
   pigment { rgb <0.9, 0.6, 0.2> }

@@ -5,7 +5,7 @@ global_settings { assumed_gamma 1.0 max_trace_level 10 }
 camera { location <0, 1.6, -5> look_at <0, 0.9, 0> right x*image_width/image_height angle 55 }
 background { rgb <0.35, 0.55, 0.95> }
 light_source { <-4, 8, -6>, rgb 1 }
-plane { y, 0 pigment { checker rgb <0.95, 0.1, 0.05> rgb <1, 0.9, 0.1> scale 0.7 } finish { diffuse 0.8 } }
+plane { y, -0.01 pigment { checker rgb <0.95, 0.1, 0.05> rgb <1, 0.9, 0.1> scale 0.7 } finish { diffuse 0.8 } }
 sphere { <0.9, 1.2, 1.2>, 1.1
   pigment { rgb 0.05 }
   finish { ambient 0 diffuse 0.1 phong 0.8 phong_size 80 reflection 0.85 }

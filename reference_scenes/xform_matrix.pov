@@ -5,7 +5,7 @@ global_settings { assumed_gamma 1.0 }
 camera { location <0, 3, -6> look_at <0, 0.8, 0> right x*image_width/image_height }
 light_source { <-4, 6, -5>, rgb 1 }
 light_source { <4, 3, -4>, rgb 0.3 }
-plane { y, 0 pigment { checker rgb 0.8 rgb 0.5 } }
+plane { y, -0.01 pigment { checker rgb 0.8 rgb 0.5 } }
 box { <-0.5, 0, -0.5>, <0.5, 1.2, 0.5>
   matrix < 1, 0, 0,
            0.6, 1, 0,

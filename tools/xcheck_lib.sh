@@ -68,6 +68,13 @@ xc_render_pov() {
         echo "povray wrote no image" >>"$_log"
         _st=1
     fi
+    if [ $_st -ne 0 ]; then
+        # -GA also silences the parser's message; run again with the streams on to get it.
+        # shellcheck disable=SC2086
+        "$POVRAY" +I"$_sc" +O"$_out.err.ppm" +W"$_w" +H"$_h" -A -D +GA +FP16 File_Gamma=1.0 +WT1 \
+            +L"$_dir" $_extra >>"$_log" 2>&1
+        rm -f "$_out.err.ppm"
+    fi
     return $_st
 }
 
