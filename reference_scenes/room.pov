@@ -25,6 +25,6 @@ union {
   box { <1.25, 0.02, 1.05>, <1.35, 0.69, 1.15> }
   pigment { rgb <0.5, 0.3, 0.15> } finish { phong 0.3 }
 }
-cylinder { <0.6, 0.76, 0.5>, <0.6, 1.16, 0.5>, 0.15 pigment { rgbf <0.9, 1, 0.9, 0.9> } finish { ambient 0 diffuse 0.05 phong 0.8 } interior { ior 1.5 } }
+cylinder { <0.6, 0.77, 0.5>, <0.6, 1.17, 0.5>, 0.15 pigment { rgbf <0.9, 1, 0.9, 0.9> } finish { ambient 0 diffuse 0.05 phong 0.8 } interior { ior 1.5 } }
 box { <0.9, 0.77, 0.1>, <1.2, 0.97, 0.4> rotate y*15 pigment { rgb <0.2, 0.4, 0.8> } }
 box { <-2.6, 0.02, 1.6>, <-1.8, 1.2, 2.6> pigment { rgb <0.7, 0.2, 0.2> } }
