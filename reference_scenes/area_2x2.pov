@@ -1,9 +1,9 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
 // area_2x2: area_light 2x2 (the smallest grid). Shading uses only the centre; visibility is
 // POV-Ray's recursive average over the grid (povray-semantics.md section 5).
 // Occluders are boxes and a disc, not spheres, so POV-Ray's per-thread shadow
 // cache (section 6.3) cannot change a sample.
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
 camera { location <0, 5, -5.5> look_at <0, 0.4, 0> right x*image_width/image_height }
 light_source {
   <-1.2, 4, -0.8>, rgb 1

@@ -1,7 +1,7 @@
-// camera_angle: `angle` sets the horizontal field of view across the whole right vector
-// (povray-semantics.md section 1); off-axis location and look_at.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// camera_angle: `angle` sets the horizontal field of view across the whole right vector
+// (povray-semantics.md section 1); off-axis location and look_at.
 camera {
   location <2, 3, -6>
   look_at <0, 0.5, 0>

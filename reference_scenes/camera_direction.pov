@@ -1,7 +1,7 @@
-// camera_direction: no angle, no look_at; a direction of length 2 narrows the view and
-// is kept as given (section 1).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// camera_direction: no angle, no look_at; a direction of length 2 narrows the view and
+// is kept as given (section 1).
 camera {
   location <0, 1, -8>
   direction 2*z

@@ -1,8 +1,8 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // camera_in_glass: the camera inside a glass sphere (ior 1.3) that also contains a plane's
 // inside: primary rays start with both interiors, planes first (section 4.4), so the
 // first refraction leaves the glass with eta = 1.3.
-#version 3.7;
-global_settings { assumed_gamma 1.0 max_trace_level 8 }
 camera { location <0, 1, -2> look_at <0, 0.8, 0> right x*image_width/image_height }
 background { rgb <0.4, 0.5, 0.7> }
 light_source { <-3, 6, -5>, rgb 1 }

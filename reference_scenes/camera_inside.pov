@@ -1,8 +1,8 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
 // camera_inside: the camera inside a checkered sphere with a light inside too: the
 // inside surface is lit (normal flipped toward the viewer, section 2.0); a second light
 // outside reaches nothing.
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
 camera { location <0, 0, -1> look_at <0.5, 0.2, 2> right x*image_width/image_height angle 90 }
 light_source { <0, 1, 0>, rgb 1 }
 light_source { <0, 0, -20>, rgb 1 }

@@ -1,7 +1,7 @@
-// camera_right_up: explicit right and up of a 2:1 image (no automatic aspect correction,
-// section 1), with a mirrored (left-handed -> right-handed) right vector.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// camera_right_up: explicit right and up of a 2:1 image (no automatic aspect correction,
+// section 1), with a mirrored (left-handed -> right-handed) right vector.
 camera {
   location <0, 1.5, -5>
   right -2*x

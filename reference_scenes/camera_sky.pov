@@ -1,6 +1,6 @@
-// camera_sky: a tilted sky vector; up is rebuilt perpendicular to the view (section 1).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// camera_sky: a tilted sky vector; up is rebuilt perpendicular to the view (section 1).
 camera {
   location <0, 2, -5>
   sky <0.3, 1, 0>

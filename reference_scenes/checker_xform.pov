@@ -1,7 +1,7 @@
-// checker_xform: checker pigments with pigment and texture transforms (scale, rotate,
-// translate) on a plane, a box and a sphere; the checker is a 3D pattern.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// checker_xform: checker pigments with pigment and texture transforms (scale, rotate,
+// translate) on a plane, a box and a sphere; the checker is a 3D pattern.
 camera { location <0, 3, -6> look_at <0, 0.5, 0> right x*image_width/image_height }
 light_source { <-4, 6, -5>, rgb 1 }
 plane { y, -0.01 texture { pigment { checker rgb <0.9, 0.9, 0.8> rgb <0.2, 0.2, 0.3> scale 0.7 rotate y*30 } } }

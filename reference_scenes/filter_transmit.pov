@@ -1,7 +1,7 @@
-// filter_transmit: rgbf (tinted) and rgbt (untinted) spheres and an rgbft box, ior 1, over a
-// checker; ambient/diffuse scaled by att = 1-f-t, highlights not (sections 2.1, 3).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// filter_transmit: rgbf (tinted) and rgbt (untinted) spheres and an rgbft box, ior 1, over a
+// checker; ambient/diffuse scaled by att = 1-f-t, highlights not (sections 2.1, 3).
 camera { location <0, 2, -6> look_at <0, 0.8, 0> right x*image_width/image_height }
 background { rgb <0.6, 0.7, 0.9> }
 light_source { <-3, 7, -6>, rgb 1 }

@@ -1,6 +1,6 @@
-// finish_brilliance: brilliance 4: (N.L)^brilliance (section 2.1).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// finish_brilliance: brilliance 4: (N.L)^brilliance (section 2.1).
 camera { location <0, 0.6, -4> look_at <0, 0, 0> right x*image_width/image_height }
 background { rgb <0.05, 0.05, 0.1> }
 light_source { <-3, 4, -4>, rgb 1 }

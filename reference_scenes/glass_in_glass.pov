@@ -1,8 +1,8 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 12 }
 // glass_in_glass (composite): a glass sphere (ior 1.5) holding an air bubble (ior 1), a
 // high-index cube (ior 2.0) and a water sphere (ior 1.33): nested interiors, overlap
 // handling and fresnel on the inner surfaces (sections 4.3, 4.4).
-#version 3.7;
-global_settings { assumed_gamma 1.0 max_trace_level 12 }
 camera { location <0, 1.8, -4.5> look_at <0, 1.1, 0> right x*image_width/image_height angle 50 }
 background { rgb <0.3, 0.35, 0.5> }
 light_source { <-3, 6, -5>, rgb 1 }

@@ -1,7 +1,7 @@
-// lang_includes: POV-Ray's own colors.inc, finish.inc and metals.inc (found on the
-// include path), named colours, colour arithmetic and member access.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// lang_includes: POV-Ray's own colors.inc, finish.inc and metals.inc (found on the
+// include path), named colours, colour arithmetic and member access.
 #include "colors.inc"
 #include "finish.inc"
 #include "metals.inc"

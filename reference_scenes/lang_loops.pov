@@ -1,7 +1,7 @@
-// lang_loops: #declare, #macro with parameters, #while, #for, #if/#else, #switch, arrays
-// and float functions building a grid of spheres and boxes.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// lang_loops: #declare, #macro with parameters, #while, #for, #if/#else, #switch, arrays
+// and float functions building a grid of spheres and boxes.
 camera { location <0, 5, -7> look_at <0, 0, 0> right x*image_width/image_height }
 light_source { <-4, 8, -5>, rgb 1 }
 plane { y, -0.01 pigment { rgb 0.7 } }

@@ -1,7 +1,7 @@
-// light_shadowless: a shadowless light gives diffuse but no shadow and no phong/specular;
-// the other light gives both (section 5), plus an object with no_shadow.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// light_shadowless: a shadowless light gives diffuse but no shadow and no phong/specular;
+// the other light gives both (section 5), plus an object with no_shadow.
 camera { location <0, 3, -6> look_at <0, 0.6, 0> right x*image_width/image_height }
 light_source { <-4, 5, -3>, rgb <0.7, 0.7, 1> shadowless }
 light_source { <4, 5, -3>, rgb <1, 0.8, 0.5> }

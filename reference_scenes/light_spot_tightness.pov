@@ -1,7 +1,7 @@
-// light_spot_tightness: tightness 20 (ct^tightness) on top of radius/falloff (section 5),
-// with an off-axis spotlight hitting a wall and a floor.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// light_spot_tightness: tightness 20 (ct^tightness) on top of radius/falloff (section 5),
+// with an off-axis spotlight hitting a wall and a floor.
 camera { location <0, 2, -6> look_at <0, 1.2, 0> right x*image_width/image_height }
 light_source {
   <-3, 4, -3>, rgb <1, 0.9, 0.7>

@@ -1,7 +1,7 @@
-// limit_adc_bailout: adc_bailout 0.05: weak transmitted rays (trans <= bailout) are not
-// created and reflected rays below the weight are black (section 7).
 #version 3.7;
 global_settings { assumed_gamma 1.0 adc_bailout 0.05 max_trace_level 20 }
+// limit_adc_bailout: adc_bailout 0.05: weak transmitted rays (trans <= bailout) are not
+// created and reflected rays below the weight are black (section 7).
 camera { location <0, 1.2, -5> look_at <0, 1, 0> right x*image_width/image_height }
 background { rgb <0.9, 0.8, 0.5> }
 light_source { <-3, 6, -5>, rgb 1 }

@@ -1,7 +1,7 @@
-// limit_trace_level: max_trace_level 3 between two mirrors: the fourth bounce returns
-// black, not the background (section 7); the glass sphere loses depth the same way.
 #version 3.7;
 global_settings { assumed_gamma 1.0 max_trace_level 3 }
+// limit_trace_level: max_trace_level 3 between two mirrors: the fourth bounce returns
+// black, not the background (section 7); the glass sphere loses depth the same way.
 camera { location <0.4, 1, -1.5> look_at <0, 0.9, 2> right x*image_width/image_height }
 background { rgb <0.8, 0.9, 1> }
 light_source { <0, 3, -1>, rgb 1 }

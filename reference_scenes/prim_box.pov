@@ -1,6 +1,6 @@
-// prim_box: boxes with unsorted corners (sorted per axis, section 9), rotated and scaled.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// prim_box: boxes with unsorted corners (sorted per axis, section 9), rotated and scaled.
 camera { location <1, 3, -6> look_at <0, 0.6, 0> right x*image_width/image_height }
 light_source { <-4, 6, -5>, rgb 1 }
 light_source { <5, 3, -2>, rgb 0.3 }

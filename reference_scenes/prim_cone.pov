@@ -1,7 +1,7 @@
-// prim_cone: closed and open cones, a frustum, a point cone and an equal-radius cone that
-// becomes a cylinder (section 9, [S]).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// prim_cone: closed and open cones, a frustum, a point cone and an equal-radius cone that
+// becomes a cylinder (section 9, [S]).
 camera { location <0, 3, -6.5> look_at <0, 0.7, 0> right x*image_width/image_height }
 light_source { <-4, 6, -5>, rgb 1 }
 light_source { <4, 2, -4>, rgb 0.3 }

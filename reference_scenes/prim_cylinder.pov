@@ -1,7 +1,7 @@
-// prim_cylinder: closed cylinders (end caps with +-axis normals), an open one seen from
-// inside, and a tilted one (section 9).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// prim_cylinder: closed cylinders (end caps with +-axis normals), an open one seen from
+// inside, and a tilted one (section 9).
 camera { location <0, 3, -6> look_at <0, 0.6, 0> right x*image_width/image_height }
 light_source { <-4, 6, -5>, rgb 1 }
 light_source { <4, 2, -4>, rgb 0.3 }

@@ -1,7 +1,7 @@
-// prim_disc: discs with and without a hole, tilted, and seen from both sides (the normal
-// flips toward the viewer, section 2.0).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// prim_disc: discs with and without a hole, tilted, and seen from both sides (the normal
+// flips toward the viewer, section 2.0).
 camera { location <0, 2.5, -5> look_at <0, 0.8, 0> right x*image_width/image_height }
 light_source { <-3, 6, -5>, rgb 1 }
 plane { y, -0.01 pigment { checker rgb 0.8 rgb 0.4 } }

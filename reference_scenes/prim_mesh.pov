@@ -1,7 +1,7 @@
-// prim_mesh: a mesh of flat triangles and smooth_triangles (vertices stored as float,
-// section 9), declared once and used twice through object { } with transforms.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// prim_mesh: a mesh of flat triangles and smooth_triangles (vertices stored as float,
+// section 9), declared once and used twice through object { } with transforms.
 camera { location <0, 2.5, -5> look_at <0, 0.7, 0> right x*image_width/image_height }
 light_source { <-3, 6, -5>, rgb 1 }
 light_source { <4, 3, -2>, rgb 0.3 }

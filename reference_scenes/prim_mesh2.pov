@@ -1,8 +1,8 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
 // prim_mesh2: mesh2 with normal_indices (an octahedron with smooth normals) and mesh2
 // whose normal_vectors count equals the vertex count and has no normal_indices (the face
 // indices are used for the normals, section 9), one face flat (3 equal normals).
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
 camera { location <0, 2.5, -5> look_at <0, 0.9, 0> right x*image_width/image_height }
 light_source { <-3, 6, -5>, rgb 1 }
 light_source { <4, 3, -2>, rgb 0.3 }

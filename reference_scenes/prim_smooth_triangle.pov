@@ -1,7 +1,7 @@
-// prim_smooth_triangle: smooth_triangles with non-unit vertex normals (normalised at parse
-// time, shading normal = normalised barycentric sum, section 9).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// prim_smooth_triangle: smooth_triangles with non-unit vertex normals (normalised at parse
+// time, shading normal = normalised barycentric sum, section 9).
 camera { location <0, 1.5, -4> look_at <0, 0.8, 0> right x*image_width/image_height }
 light_source { <-3, 5, -5>, rgb 1 }
 plane { y, -0.01 pigment { rgb 0.6 } }

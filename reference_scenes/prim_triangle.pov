@@ -1,7 +1,7 @@
-// prim_triangle: flat triangles, both windings and both sides lit (normal flipped toward
-// the viewer, section 9), sharing edges (edge points count as hits).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// prim_triangle: flat triangles, both windings and both sides lit (normal flipped toward
+// the viewer, section 9), sharing edges (edge points count as hits).
 camera { location <0, 2, -5> look_at <0, 0.8, 0> right x*image_width/image_height }
 light_source { <-3, 6, -5>, rgb 1 }
 light_source { <3, 2, 3>, rgb <0.3, 0.3, 0.5> }

@@ -1,7 +1,7 @@
-// prim_union: a union used as a group: a texture on the union applies to the members
-// without their own, members keep theirs, and the union transform moves all of them.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// prim_union: a union used as a group: a texture on the union applies to the members
+// without their own, members keep theirs, and the union transform moves all of them.
 camera { location <0, 3, -6> look_at <0, 0.8, 0> right x*image_width/image_height }
 light_source { <-4, 6, -5>, rgb 1 }
 plane { y, -0.01 pigment { checker rgb 0.8 rgb 0.5 } }

@@ -1,6 +1,6 @@
-// refl_color: a coloured reflection rgb <0.9,0.6,0.2> and a phong highlight on top.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// refl_color: a coloured reflection rgb <0.9,0.6,0.2> and a phong highlight on top.
 camera { location <0, 1.6, -5> look_at <0, 0.8, 0> right x*image_width/image_height }
 background { rgb <0.3, 0.5, 0.8> }
 light_source { <-4, 6, -5>, rgb 1 }

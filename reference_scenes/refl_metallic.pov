@@ -1,6 +1,6 @@
-// refl_metallic: reflection { 0.9 metallic 1 }: the reflection tinted by a gold pigment (section 2.2).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// refl_metallic: reflection { 0.9 metallic 1 }: the reflection tinted by a gold pigment (section 2.2).
 camera { location <0, 1.6, -5> look_at <0, 0.8, 0> right x*image_width/image_height }
 background { rgb <0.3, 0.5, 0.8> }
 light_source { <-4, 6, -5>, rgb 1 }

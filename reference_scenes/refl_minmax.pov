@@ -1,6 +1,6 @@
-// refl_minmax: reflection { 0.1, 0.9 }: min at normal incidence, max at grazing, frac = 1 - cos (section 2.2).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// refl_minmax: reflection { 0.1, 0.9 }: min at normal incidence, max at grazing, frac = 1 - cos (section 2.2).
 camera { location <0, 1.6, -5> look_at <0, 0.8, 0> right x*image_width/image_height }
 background { rgb <0.3, 0.5, 0.8> }
 light_source { <-4, 6, -5>, rgb 1 }

@@ -1,7 +1,7 @@
-// refl_mirror_box: two facing mirrors; the default max_trace_level 5 ends the chain in
-// black, not the background (section 7).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// refl_mirror_box: two facing mirrors; the default max_trace_level 5 ends the chain in
+// black, not the background (section 7).
 camera { location <0.3, 1, -1.5> look_at <0, 0.9, 2> right x*image_width/image_height }
 background { rgb <0.8, 0.8, 1> }
 light_source { <0, 3, -1>, rgb 1 }

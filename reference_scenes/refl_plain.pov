@@ -1,6 +1,6 @@
-// refl_plain: plain reflection 0.6 (min = max, section 2.2) on a dark sphere.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// refl_plain: plain reflection 0.6 (min = max, section 2.2) on a dark sphere.
 camera { location <0, 1.6, -5> look_at <0, 0.8, 0> right x*image_width/image_height }
 background { rgb <0.3, 0.5, 0.8> }
 light_source { <-4, 6, -5>, rgb 1 }

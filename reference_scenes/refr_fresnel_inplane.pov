@@ -1,9 +1,9 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // refr_fresnel_inplane: fresnel glass with the camera inside the back-wall plane
 // (plane { z, 3.01 }: inside z < 3.01). Primary rays start with that plane in their interior
 // list, so every internal reflection in the glass gets n = 1, F = 0, refl = min: the
 // POV-Ray 3.7 ComputeRelativeIOR bug of section 4.4, reproduced on purpose.
-#version 3.7;
-global_settings { assumed_gamma 1.0 max_trace_level 8 }
 camera { location <0, 1.2, -4> look_at <0, 1, 0> right x*image_width/image_height }
 background { rgb <0.2, 0.3, 0.5> }
 light_source { <-3, 6, -5>, rgb 1 }

@@ -1,8 +1,8 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // refr_fresnel_noplane: the same scene as refr_fresnel_inplane, but the back wall is
 // plane { -z, -3.01 } (the same surface, inside z > 3.01), so the camera is inside nothing and
 // internal reflections get the true Fresnel value n = 1/ior (section 4.4).
-#version 3.7;
-global_settings { assumed_gamma 1.0 max_trace_level 8 }
 camera { location <0, 1.2, -4> look_at <0, 1, 0> right x*image_width/image_height }
 background { rgb <0.2, 0.3, 0.5> }
 light_source { <-3, 6, -5>, rgb 1 }

@@ -1,7 +1,7 @@
-// refr_ior: three clear spheres of ior 1.1, 1.5 and 2.4 over a checker floor (Snell
-// refraction, section 4.1); no reflection, so only the transmitted colour shows.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// refr_ior: three clear spheres of ior 1.1, 1.5 and 2.4 over a checker floor (Snell
+// refraction, section 4.1); no reflection, so only the transmitted colour shows.
 camera { location <0, 2, -6> look_at <0, 0.8, 0> right x*image_width/image_height }
 background { rgb <0.4, 0.6, 0.9> }
 light_source { <-3, 8, -6>, rgb 1 }

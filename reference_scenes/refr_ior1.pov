@@ -1,7 +1,7 @@
-// refr_ior1: ior 1 spheres are straight-through "continued" rays that use no trace level
-// (section 4.1): with max_trace_level 2, five stacked rgbf spheres still show the floor.
 #version 3.7;
 global_settings { assumed_gamma 1.0 max_trace_level 2 }
+// refr_ior1: ior 1 spheres are straight-through "continued" rays that use no trace level
+// (section 4.1): with max_trace_level 2, five stacked rgbf spheres still show the floor.
 camera { location <0, 1, -6> look_at <0, 1, 0> right x*image_width/image_height }
 background { rgb <0.9, 0.9, 0.7> }
 light_source { <2, 6, -5>, rgb 1 shadowless }

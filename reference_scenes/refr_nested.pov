@@ -1,7 +1,7 @@
-// refr_nested: a water sphere (ior 1.33) inside a glass sphere (ior 1.5): the interior
-// list gives eta = 1.5/1.33 into the water and back (section 4.3).
 #version 3.7;
 global_settings { assumed_gamma 1.0 max_trace_level 8 }
+// refr_nested: a water sphere (ior 1.33) inside a glass sphere (ior 1.5): the interior
+// list gives eta = 1.5/1.33 into the water and back (section 4.3).
 camera { location <0, 1.5, -5> look_at <0, 1, 0> right x*image_width/image_height }
 background { rgb <0.5, 0.6, 0.8> }
 light_source { <-3, 6, -5>, rgb 1 }

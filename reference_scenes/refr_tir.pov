@@ -1,8 +1,8 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 10 }
 // refr_tir: a glass cube turned on its edge over a checker floor: rays inside hit faces
 // beyond the critical angle and are totally reflected (section 4.1), with the TIR
 // child added without the fil factor.
-#version 3.7;
-global_settings { assumed_gamma 1.0 max_trace_level 10 }
 camera { location <0, 2, -6> look_at <0, 1, 0> right x*image_width/image_height }
 background { rgb <0.3, 0.4, 0.7> }
 light_source { <-4, 7, -5>, rgb 1 }

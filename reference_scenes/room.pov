@@ -1,8 +1,8 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 6 }
 // room (composite): a room made of a box seen from inside, lit by a spotlight and a 5x5
 // area light in the ceiling, with a mirror on the wall, a table and a glass on it.
 // Camera inside the room box and the floor plane's outside (section 4.4 interior list).
-#version 3.7;
-global_settings { assumed_gamma 1.0 max_trace_level 6 }
 camera { location <-1.6, 1.6, -2.6> look_at <0.3, 0.8, 0.5> right x*image_width/image_height angle 70 }
 light_source {
   <0, 2.7, 0>, rgb <1, 0.95, 0.85> * 0.7

@@ -1,7 +1,7 @@
-// shadow_colored: coloured shadows: shadow rays multiply by C*f+t at every crossed
-// surface, so a closed filter object tints by (C*f+t)^2 (section 6.1).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// shadow_colored: coloured shadows: shadow rays multiply by C*f+t at every crossed
+// surface, so a closed filter object tints by (C*f+t)^2 (section 6.1).
 camera { location <0, 5, -5> look_at <0, 0.3, 0.5> right x*image_width/image_height }
 light_source { <0, 6, 1>, rgb 1 }
 plane { y, -0.01 pigment { rgb 0.9 } }

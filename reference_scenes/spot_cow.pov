@@ -1,8 +1,8 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
 // spot_cow (composite): Spot the cow (Keenan Crane, public domain) as a 5856-triangle
 // mesh2 with smooth vertex normals (spot_cow.inc, made by tools/make_cow.sh), float
 // vertices and normals, on a checker floor with a shadow and a highlight (section 9).
-#version 3.7;
-global_settings { assumed_gamma 1.0 }
 #include "spot_cow.inc"
 camera { location <1.4, 1.6, -3.6> look_at <0, 0.75, 0> right x*image_width/image_height angle 45 }
 background { rgb <0.5, 0.6, 0.8> }

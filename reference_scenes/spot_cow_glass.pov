@@ -1,7 +1,7 @@
-// spot_cow_glass (composite): the Spot mesh2 as a shiny metallic cow reflected in a mirror
-// sphere, beside a glass sphere, under a 4x4 area light.
 #version 3.7;
 global_settings { assumed_gamma 1.0 max_trace_level 6 }
+// spot_cow_glass (composite): the Spot mesh2 as a shiny metallic cow reflected in a mirror
+// sphere, beside a glass sphere, under a 4x4 area light.
 #include "spot_cow.inc"
 camera { location <0.4, 1.6, -3.6> look_at <0.1, 0.6, 0> right x*image_width/image_height angle 55 }
 background { rgb <0.6, 0.7, 0.85> }

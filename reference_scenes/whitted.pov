@@ -1,7 +1,7 @@
-// whitted (composite): the classic Whitted scene: a mirror sphere and a glass sphere (with
-// fresnel reflection) over a red/yellow checker floor, a point light and a blue sky.
 #version 3.7;
 global_settings { assumed_gamma 1.0 max_trace_level 10 }
+// whitted (composite): the classic Whitted scene: a mirror sphere and a glass sphere (with
+// fresnel reflection) over a red/yellow checker floor, a point light and a blue sky.
 camera { location <0, 1.6, -5> look_at <0, 0.9, 0> right x*image_width/image_height angle 55 }
 background { rgb <0.35, 0.55, 0.95> }
 light_source { <-4, 8, -6>, rgb 1 }

@@ -1,7 +1,7 @@
-// xform_basic: translate, rotate (X then Y then Z, degrees, left-handed) and non-uniform
-// scale (a sphere becomes an ellipsoid; normals by the inverse transpose, section 9).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// xform_basic: translate, rotate (X then Y then Z, degrees, left-handed) and non-uniform
+// scale (a sphere becomes an ellipsoid; normals by the inverse transpose, section 9).
 camera { location <0, 3, -6> look_at <0, 0.8, 0> right x*image_width/image_height }
 light_source { <-4, 6, -5>, rgb 1 }
 light_source { <4, 3, -4>, rgb 0.3 }

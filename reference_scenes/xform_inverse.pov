@@ -1,9 +1,9 @@
+#version 3.7;
+global_settings { assumed_gamma 1.0 max_trace_level 8 }
 // xform_inverse: `inverse` turns an object inside out. Shading is unchanged (the normal is
 // flipped toward the viewer anyway, section 2.0), but the inverse floor plane now contains
 // the camera, so fresnel internal reflections in the glass get refl = min (section 4.4),
 // and a red sphere seen through an inverse glass shell refracts as if leaving it.
-#version 3.7;
-global_settings { assumed_gamma 1.0 max_trace_level 8 }
 camera { location <0, 1.5, -4.5> look_at <0, 1, 0> right x*image_width/image_height }
 background { rgb <0.3, 0.4, 0.6> }
 light_source { <-3, 6, -5>, rgb 1 }

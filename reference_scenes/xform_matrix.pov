@@ -1,7 +1,7 @@
-// xform_matrix: matrix < 12 values > (row-vector convention p' = p*M, section 9): a shear,
-// a rotation written as a matrix, and a matrix combined with other transforms.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
+// xform_matrix: matrix < 12 values > (row-vector convention p' = p*M, section 9): a shear,
+// a rotation written as a matrix, and a matrix combined with other transforms.
 camera { location <0, 3, -6> look_at <0, 0.8, 0> right x*image_width/image_height }
 light_source { <-4, 6, -5>, rgb 1 }
 light_source { <4, 3, -4>, rgb 0.3 }
