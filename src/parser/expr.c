@@ -728,7 +728,9 @@ lz_colour pz_colour(pz *P)
     for (;;) {
         const pz_tok *t = pz_peek(P);
         int kw = t->type == TK_KW ? t->kw : KW_NONE;
-        if (kw == KW_rgb || kw == KW_rgbf || kw == KW_rgbt || kw == KW_rgbft) {
+        if (first && (kw == KW_rgb || kw == KW_rgbf || kw == KW_rgbt || kw == KW_rgbft)) {
+            /* Only as the first item: a second `rgb` starts the next colour, as in
+               `checker rgb 0.9 rgb <0.3, 0.2, 0.1>` (POV-Ray reads two colours there). */
             pz_next(P);
             colour_keyword(P, kw, &c);
         } else if (kw == KW_red || kw == KW_green || kw == KW_blue || kw == KW_filter ||
