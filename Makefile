@@ -57,6 +57,7 @@ include src/light/module.mk
 include src/trace/module.mk
 include src/image/module.mk
 include src/api/module.mk
+include tests/tests.mk
 
 CLI_SRC := src/cli/main.c src/cli/progress.c
 

@@ -89,13 +89,19 @@ static void fetch(pz *P, pz_tok *t)
                     continue;
                 return;
             }
-            if (t->type == TK_IDENT && !P->no_expand) {
-                pz_sym *s = pz_lookup(P, t->s, t->len);
-                if (s && s->val.type == PV_MACRO) {
-                    pz_tok name = *t;
-                    pz_call_macro(P, &name, s->val.ptr);
-                    continue;
-                }
+        }
+        /*
+         * A macro name starts a call, except while a directive's own condition
+         * is read (hold_frame): peeking past "#if (A)" must not call a macro
+         * that begins the branch.  The name then comes back from the
+         * pushback and is called when the grammar really reads it.
+         */
+        if (t->type == TK_IDENT && !P->no_expand && P->hold_frame != P->nframes) {
+            pz_sym *s = pz_lookup(P, t->s, t->len);
+            if (s && s->val.type == PV_MACRO) {
+                pz_tok name = *t;
+                pz_call_macro(P, &name, s->val.ptr);
+                continue;
             }
         }
         if (t->type == TK_DIRECTIVE && P->hold_frame != P->nframes) {

@@ -1,0 +1,1 @@
+TEST_SRC += tests/unit/test_api.c tests/unit/test_regress.c
