@@ -289,6 +289,35 @@ TEST(trace_relative_ior_bug_planes_first)
     lz_scene_free(s);
 }
 
+TEST(trace_relative_ior_single_and_nested)
+{
+    /* Camera inside only the sphere: list [sphere], n = 1/1.5, F = 0.04 head-on: 1 + 0.04. */
+    lz_scene *s = lz_scene_new();
+    lz_object *o = sphere(s, v3(0, 0, 0), 10);
+    dark(o);
+    set_colour(o, 1, 1, 1, 0, 0);
+    o->texture->finish.emission = rgb(1, 1, 1);
+    o->texture->finish.refl_fresnel = 1;
+    o->texture->finish.refl_max = rgb(1, 1, 1);
+    o->interior->ior = 1.5;
+    CHECK(lz_scene_commit(s, 1));
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, 1.04, 1e-12);
+    lz_scene_free(s);
+    /* Camera inside a plane of ior 1.2, sphere (ior 1.5) not in the list: n = 1.5/1.2,
+     * head-on F = ((n-1)/(n+1))^2; the reflected ray sees the background 1. */
+    s = mirror_scene(0);
+    o = s->objects[0];
+    o->texture->finish.refl_fresnel = 1;
+    o->texture->finish.refl_max = rgb(1, 1, 1);
+    o->interior->ior = 1.5;
+    lz_object *pl = plane(s, v3(0, 0, 1), 10);
+    pl->interior->ior = 1.2;
+    CHECK(lz_scene_commit(s, 1));
+    double n = 1.5 / 1.2, F = ((n - 1) / (n + 1)) * ((n - 1) / (n + 1));
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, F, 1e-12);
+    lz_scene_free(s);
+}
+
 /* ---- refraction ---- */
 
 TEST(trace_snell_direction)
