@@ -12,6 +12,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -64,13 +65,6 @@ static void need_num(pz *P, const pz_value *v, const pz_tok *at)
 }
 
 static int ftoi(double f) { return f > 2e9 ? 2000000000 : f < -2e9 ? -2000000000 : (int)f; }
-
-int pz_float_int(pz *P, const pz_tok *t, double f)
-{
-    (void)P;
-    (void)t;
-    return ftoi(f);
-}
 
 /* ---- function arguments ---- */
 
@@ -212,6 +206,28 @@ static pz_value float_func(pz *P, const pz_tok *f)
     case KW_bitwise_and: f_float(P, f, 2, 2, a); return num1(ftoi(a[0]) & ftoi(a[1]));
     case KW_bitwise_or: f_float(P, f, 2, 2, a); return num1(ftoi(a[0]) | ftoi(a[1]));
     case KW_bitwise_xor: f_float(P, f, 2, 2, a); return num1(ftoi(a[0]) ^ ftoi(a[1]));
+    case KW_seed: { /* a new random stream; its number is the value (POV-Ray 3.7) */
+        f_float(P, f, 1, 1, a);
+        if (P->nstreams == P->capstreams) {
+            int ncap = P->capstreams ? P->capstreams * 2 : 8;
+            uint32_t *n = pz_alloc(P, (size_t)ncap * sizeof *n);
+            if (P->nstreams)
+                memcpy(n, P->streams, (size_t)P->nstreams * sizeof *n);
+            P->streams = n;
+            P->capstreams = ncap;
+        }
+        P->streams[P->nstreams] = (uint32_t)(int32_t)ftoi(a[0]);
+        return num1(P->nstreams++);
+    }
+    case KW_rand: {
+        /* POV-Ray's stream generator: x = x * 1812433253 + 12345 (mod 2^32), x / (2^32 - 1) */
+        f_float(P, f, 1, 1, a);
+        int i = ftoi(a[0]);
+        if (i < 0 || i >= P->nstreams)
+            pz_fatal_at(P, f, "rand(): %d is not a random stream from seed()", i);
+        P->streams[i] = P->streams[i] * 1812433253u + 12345u;
+        return num1((double)P->streams[i] / 4294967295.0);
+    }
     case KW_min:
     case KW_max: {
         int n = (int)f_float(P, f, 1, 8, a);
@@ -287,27 +303,10 @@ static pz_value string_float_func(pz *P, const pz_tok *f)
 
 static pz_value ident_value(pz *P, const pz_tok *t)
 {
-    pz_sym *s = pz_lookup(P, t->s, t->len);
-    if (!s || s->val.type == PV_NONE) {
+    const pz_value *v = pz_ident_lookup(P, t);
+    if (!v || v->type == PV_NONE) {
         pz_error_at(P, t, "unknown identifier '%.*s'", t->len, t->s);
         return num1(0);
-    }
-    pz_value *v = &s->val;
-    while (v->type == PV_ARRAY && pz_peek(P)->type == '[') {
-        pz_array *a = v->ptr;
-        size_t idx = 0;
-        for (int d = 0; d < a->ndims; d++) {
-            pz_expect(P, '[', "for the array index");
-            pz_tok it = *pz_peek(P);
-            double f = pz_float(P);
-            pz_expect(P, ']', "after the array index");
-            if (!(f >= 0 && f < a->dims[d]))
-                pz_fatal_at(P, &it, "array index %g out of range 0..%d", f, a->dims[d] - 1);
-            idx = idx * (size_t)a->dims[d] + (size_t)f;
-        }
-        v = &a->elems[idx];
-        if (v->type == PV_NONE)
-            pz_fatal_at(P, t, "array element of '%.*s' used before it was set", t->len, t->s);
     }
     if (v->type != PV_NUM)
         pz_fatal_at(P, t, "wrong type: '%.*s' is not a float, vector or colour", t->len, t->s);
@@ -444,7 +443,7 @@ static pz_value primary(pz *P)
         case KW_tan: case KW_cosh: case KW_sinh: case KW_tanh: case KW_degrees: case KW_radians:
         case KW_exp: case KW_ln: case KW_log: case KW_sqrt: case KW_pow: case KW_int: case KW_mod:
         case KW_div: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor: case KW_min:
-        case KW_max:
+        case KW_max: case KW_seed: case KW_rand:
             v = float_func(P, &t);
             break;
         case KW_UNSUPPORTED:
@@ -471,8 +470,12 @@ static pz_value unary(pz *P)
 {
     const pz_tok *t = pz_peek(P);
     if (t->type == '-' || t->type == '+' || t->type == '!') {
+        if (P->depth > 400)
+            pz_fatal_at(P, t, "expression nested too deeply");
         int op = pz_next(P)->type;
+        P->depth++;
         pz_value v = unary(P);
+        P->depth--;
         for (int i = 0; i < v.n; i++)
             v.v[i] = op == '-' ? -v.v[i] : op == '!' ? (v.v[i] == 0) : v.v[i];
         return v;
@@ -582,13 +585,26 @@ static pz_value parse_cond(pz *P)
     pz_next(P);
     if (c.n != 1)
         pz_fatal_at(P, &at, "the condition of '?:' must be a float");
+    if (++P->depth > 400)
+        pz_fatal_at(P, &at, "expression nested too deeply");
     pz_value a = parse_cond(P);
     pz_expect(P, ':', "in '?:'");
     pz_value b = parse_cond(P);
+    P->depth--;
     return c.v[0] != 0 ? a : b;
 }
 
 pz_value pz_expression(pz *P) { return parse_cond(P); }
+
+/* A float at the additive level: for lists inside < > (matrix) where '>' ends the list. */
+double pz_float_component(pz *P)
+{
+    pz_tok at = *pz_peek(P);
+    pz_value v = parse_add(P);
+    if (v.n != 1)
+        pz_fatal_at(P, &at, "wrong type: expected a float, found a %d-component vector", v.n);
+    return v.v[0];
+}
 
 double pz_float(pz *P)
 {
@@ -640,7 +656,10 @@ int pz_starts_float(pz *P)
         case KW_atan2: case KW_ceil: case KW_floor: case KW_cos: case KW_sin: case KW_tan:
         case KW_degrees: case KW_radians: case KW_exp: case KW_ln: case KW_log: case KW_sqrt:
         case KW_pow: case KW_int: case KW_mod: case KW_div: case KW_min: case KW_max:
-        case KW_dimension_size: case KW_dimensions: case KW_defined:
+        case KW_dimension_size: case KW_dimensions: case KW_defined: case KW_seed: case KW_rand:
+        case KW_vnormalize: case KW_vcross: case KW_vrotate: case KW_vaxis_rotate: case KW_acosh:
+        case KW_asinh: case KW_atanh: case KW_cosh: case KW_sinh: case KW_tanh:
+        case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor: case KW_file_exists:
             return 1;
         default: return 0;
         }
