@@ -189,7 +189,7 @@ static void print_node(out *o, const lz_explain *ex, const lz_scene *s, int i)
             }
         }
         if (e->has_transmission)
-            line(o, "transmission: fil " V3F ", trans %.6g, relative ior %.6g, fade " V3F
+            line(o, "transmission: fil " V3F ", trans %.6g, eta (n_from/n_to) %.6g, fade " V3F
                     ", child weight %.6g",
                  RGBA(e->fil), e->trans, e->eta, RGBA(e->fade), e->refr_weight);
         else
