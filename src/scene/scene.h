@@ -206,6 +206,9 @@ typedef struct lz_globals {
     double assumed_gamma; /* default 1 */
     lz_rgb ambient_light; /* default 1 */
     lz_colour background; /* default black */
+    /* #version in effect when parsing ended (POV-Ray's EffectiveLanguageVersion); 0 = unset,
+     * read as 3.7.  Below 3.7 the opacity uses the legacy formula (section 2.1). */
+    double language_version;
 } lz_globals;
 
 typedef struct lz_scene {

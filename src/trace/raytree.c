@@ -180,6 +180,9 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
     lz_colour pc = lz_pigment_eval(&tex->pigment, P);
     lz_rgb C = lz_colour_rgb(&pc);
     double att = lz_colour_opacity(&pc);
+    double lv = s->globals.language_version;
+    if (lv > 0.0 && lv < 3.7 - 1e-9)
+        att = 1.0 - (pc.f * rgb_max3(C) + pc.t); /* legacy scenes (section 2.1) */
 
     lz_rgb res = lz_shade_ambient(f, C, att, s->globals.ambient_light);
     if (ex) {

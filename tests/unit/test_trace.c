@@ -176,6 +176,26 @@ TEST(trace_shadow_on_floor_and_shadowless)
     lz_scene_free(s);
 }
 
+TEST(trace_opacity_scaling_and_legacy_version)
+{
+    /* rgbft <0.8, 0.4, 0.2, 0.3, 0.2> with ambient 1 only: local = C * att at the entry and
+     * again at the exit seen through fil = C*f + t (ior 1, straight on; background 0).
+     * att = 1 - f - t = 0.5; before 3.7: 1 - (f*max(C) + t). */
+    lz_scene *s = lz_scene_new();
+    lz_object *o = sphere(s, v3(0, 0, 5), 1);
+    dark(o);
+    o->texture->finish.ambient = rgb(1, 1, 1);
+    set_colour(o, 0.8, 0.4, 0.2, 0.3, 0.2);
+    CHECK(lz_scene_commit(s, 1));
+    lz_rgb c = trace_from(s, v3(0, 0, 0), v3(0, 0, 1));
+    CHECK_NEAR(c.r, 0.8 * 0.5 * (1 + (0.8 * 0.3 + 0.2)), 1e-12);
+    CHECK_NEAR(c.g, 0.4 * 0.5 * (1 + (0.4 * 0.3 + 0.2)), 1e-12);
+    s->globals.language_version = 3.6;
+    c = trace_from(s, v3(0, 0, 0), v3(0, 0, 1));
+    CHECK_NEAR(c.r, 0.8 * (1 - (0.3 * 0.8 + 0.2)) * (1 + (0.8 * 0.3 + 0.2)), 1e-12);
+    lz_scene_free(s);
+}
+
 /* ---- reflection, max_trace_level, adc_bailout ---- */
 
 static lz_scene *mirror_scene(double refl)
