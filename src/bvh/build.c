@@ -10,6 +10,11 @@
  * identical for every thread count.  All min/max helpers ignore NaN (a
  * comparison with NaN is false), so bad input gives a valid tree.
  */
+/* madvise and MADV_HUGEPAGE are outside POSIX: ask glibc for them in this file only. */
+#if defined(__linux__) && !defined(_DEFAULT_SOURCE)
+#define _DEFAULT_SOURCE 1
+#endif
+
 #include "bvh/build.h"
 
 #if defined(__SSE2__) && !defined(LZ_NO_SIMD)
@@ -24,6 +29,9 @@
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #define NBINS 32
 /* Past this depth the builder halves ranges by index so depth stays bounded. */
@@ -43,6 +51,26 @@ float lzb_round_up(double v)
     if ((double)f < v)
         f = nextafterf(f, HUGE_VALF);
     return f;
+}
+
+void *lzb_alloc(size_t n)
+{
+    void *p = NULL;
+    if (n == 0)
+        n = 64;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    /* Big arrays on 2 MB pages where the kernel allows it (transparent huge pages
+     * in madvise mode): one page fault instead of 512, and fewer TLB misses. */
+    if (n >= ((size_t)4 << 20)) {
+        if (posix_memalign(&p, (size_t)2 << 20, n) != 0)
+            return NULL;
+        madvise(p, n, MADV_HUGEPAGE);
+        return p;
+    }
+#endif
+    if (posix_memalign(&p, 64, n) != 0)
+        return NULL;
+    return p;
 }
 
 int lzb_threads(int threads)
@@ -164,7 +192,15 @@ typedef struct builder {
 
 static inline float cent(const lzb_prim *pr, int axis) { return pr->lo[axis] + pr->hi[axis]; }
 
-static inline double blocks(uint32_t n, uint32_t block) { return (double)((n + block - 1) / block); }
+/* Leaf tests for n primitives; block is 1 or 4 in practice, so avoid the division then. */
+static inline double blocks(uint32_t n, uint32_t block)
+{
+    if (block == 4)
+        return (double)((n + 3) >> 2);
+    if (block == 1)
+        return (double)n;
+    return (double)((n + block - 1) / block);
+}
 
 /* The bin of a centroid coordinate; the same expression for binning and partitioning. */
 static inline int bin_of(float c, float cmin, float scale, int nb)
@@ -293,6 +329,9 @@ static void bin_range(const binjob *j, uint32_t b, uint32_t e, binset *s)
     for (uint32_t i = b; i < e; i++) {
         binset *dst = (s2 && (i & 1)) ? s2 : s;
         const lzb_prim *pr = &j->refs[i];
+#if defined(__GNUC__)
+        __builtin_prefetch(pr + 16);
+#endif
         __m128 lo = _mm_loadu_ps(pr->lo), hi = _mm_loadu_ps(pr->hi);
         __m128 f = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(lo, hi), cmin), scale);
         f = _mm_min_ps(_mm_max_ps(f, zero), top); /* a NaN becomes 0, as in bin_of */
@@ -363,7 +402,7 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
     float scale[3];
     int live[3];
     /* Small nodes get fewer bins: the bins' setup and sweep would cost more than the binning. */
-    const int nb = nprim < NBINS ? (nprim < 4 ? 4 : (int)nprim) : NBINS;
+    const int nb = nprim >= 2 * NBINS ? NBINS : (nprim < 8 ? 4 : (int)nprim / 2);
     for (int a = 0; a < 3; a++) {
         float ext = t->cbounds.hi[a] - t->cbounds.lo[a];
         live[a] = ext > 0.0f && isfinite(ext);
@@ -445,6 +484,49 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
     fbox_empty(&l->cbounds);
     fbox_empty(&r->cbounds);
     lzb_prim *refs = B->refs;
+#if LZB_SSE
+    /* The same bins as the binning: lane a of (lo + hi), then bin_of. */
+    __m128 lmin = _mm_set1_ps(HUGE_VALF), lmax = _mm_set1_ps(-HUGE_VALF);
+    __m128 rmin = lmin, rmax = lmax;
+    for (;;) {
+        while (i < jj) {
+            __m128 c = _mm_add_ps(_mm_loadu_ps(refs[i].lo), _mm_loadu_ps(refs[i].hi));
+            float cf[4];
+            _mm_storeu_ps(cf, c);
+            if (bin_of(cf[a], cmin, sc, nb) >= best_k)
+                break;
+            lmin = _mm_min_ps(c, lmin);
+            lmax = _mm_max_ps(c, lmax);
+            i++;
+        }
+        while (i < jj) {
+            __m128 c = _mm_add_ps(_mm_loadu_ps(refs[jj - 1].lo), _mm_loadu_ps(refs[jj - 1].hi));
+            float cf[4];
+            _mm_storeu_ps(cf, c);
+            if (bin_of(cf[a], cmin, sc, nb) < best_k)
+                break;
+            rmin = _mm_min_ps(c, rmin);
+            rmax = _mm_max_ps(c, rmax);
+            jj--;
+        }
+        if (i >= jj)
+            break;
+        lzb_prim tmp = refs[i];
+        refs[i] = refs[jj - 1];
+        refs[jj - 1] = tmp;
+    }
+    {
+        float t4[4];
+        _mm_storeu_ps(t4, lmin);
+        memcpy(l->cbounds.lo, t4, sizeof l->cbounds.lo);
+        _mm_storeu_ps(t4, lmax);
+        memcpy(l->cbounds.hi, t4, sizeof l->cbounds.hi);
+        _mm_storeu_ps(t4, rmin);
+        memcpy(r->cbounds.lo, t4, sizeof r->cbounds.lo);
+        _mm_storeu_ps(t4, rmax);
+        memcpy(r->cbounds.hi, t4, sizeof r->cbounds.hi);
+    }
+#else
     for (;;) {
         while (i < jj) {
             float c[3] = { cent(&refs[i], 0), cent(&refs[i], 1), cent(&refs[i], 2) };
@@ -467,6 +549,7 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
         refs[i] = refs[jj - 1];
         refs[jj - 1] = tmp;
     }
+#endif
     fbox_empty(&l->bounds);
     fbox_empty(&r->bounds);
     for (int k = 0; k < nb; k++) {
@@ -540,7 +623,7 @@ static void build_pending(void *ctx, uint32_t i)
      * Large reservations are mapped lazily, so only the pages used cost. */
     narr *a = &pc->arrs[i];
     a->cap = 2 * (t->e - t->b) - 1;
-    a->p = malloc((size_t)a->cap * sizeof *a->p);
+    a->p = lzb_alloc((size_t)a->cap * sizeof *a->p);
     if (!a->p) {
         a->cap = 0;
         a->oom = 1;
@@ -557,7 +640,7 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
         return 1;
     if (n >= (1u << 29))
         return 0;
-    t->idx = malloc((size_t)n * sizeof *t->idx);
+    t->idx = lzb_alloc((size_t)n * sizeof *t->idx);
     if (!t->idx)
         return 0;
     builder B;
@@ -592,7 +675,7 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
     memset(&topa, 0, sizeof topa);
     if (!top) {
         topa.cap = 2 * n - 1;
-        topa.p = malloc((size_t)topa.cap * sizeof *topa.p);
+        topa.p = lzb_alloc((size_t)topa.cap * sizeof *topa.p);
         if (!topa.p)
             topa.cap = 0;
     }
@@ -618,7 +701,7 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
         total += arrs[k].n;
     }
     if (!oom && total < PENDING_MIN) {
-        t->nodes = malloc((size_t)total * sizeof *t->nodes);
+        t->nodes = lzb_alloc((size_t)total * sizeof *t->nodes);
         t->nnodes = (uint32_t)total;
     }
     if (t->nodes) {

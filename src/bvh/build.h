@@ -61,6 +61,9 @@ int lzb_threads(int threads);
 /* Runs fn(ctx, i) for i in [0, n) on up to `threads` threads (the caller's included). */
 int lzb_parallel_for(int threads, uint32_t n, void (*fn)(void *ctx, uint32_t i), void *ctx);
 
+/* 64-byte aligned memory (2 MB pages for big blocks where available); free() it. */
+void *lzb_alloc(size_t n);
+
 /* Rounds a double to a float not above (below) it. */
 float lzb_round_down(double v);
 float lzb_round_up(double v);

@@ -227,15 +227,7 @@ static void tri_boxes(void *vctx, uint32_t ci)
     }
 }
 
-static void *alloc16(size_t n)
-{
-    void *p = NULL;
-    if (n == 0)
-        n = 16;
-    if (posix_memalign(&p, 64, n) != 0)
-        return NULL;
-    return p;
-}
+static void *alloc16(size_t n) { return lzb_alloc(n); }
 
 lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
 {
@@ -254,7 +246,7 @@ lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
     memset(&f, 0, sizeof f);
     f.m = m;
     f.a = a;
-    f.prims = malloc((size_t)m->ntris * sizeof *f.prims);
+    f.prims = lzb_alloc((size_t)m->ntris * sizeof *f.prims);
     if (!f.prims) {
         free(a);
         return NULL;

@@ -60,6 +60,13 @@ static const refrow refs[] = {
     { "san-miguel-architecture", { 142893, 481304 }, { 23313190.047264, 41517950.591913 } },
 };
 
+static double proc_cpu(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + ts.tv_nsec * 1e-9;
+}
+
 static double now(void)
 {
     struct timespec ts;
@@ -331,7 +338,7 @@ typedef struct ebvh {
     RTCDevice dev;
     RTCScene scene;
     float *vbuf;
-    double build_s;
+    double build_s, build_cpu;
     long long bytes;
 } ebvh;
 
@@ -347,7 +354,7 @@ static int embree_build(ebvh *E, const lz_mesh *m, int threads)
     E->vbuf = malloc(((size_t)m->nverts * 3 + 4) * sizeof(float));
     memcpy(E->vbuf, m->verts, (size_t)m->nverts * 3 * sizeof(float));
     long long before = __atomic_load_n(&embree_bytes, __ATOMIC_RELAXED);
-    double t0 = now();
+    double t0 = now(), c0 = proc_cpu();
     E->scene = rtcNewScene(E->dev);
     rtcSetSceneBuildQuality(E->scene, RTC_BUILD_QUALITY_MEDIUM);
     RTCGeometry g = rtcNewGeometry(E->dev, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -360,6 +367,7 @@ static int embree_build(ebvh *E, const lz_mesh *m, int threads)
     rtcReleaseGeometry(g);
     rtcCommitScene(E->scene);
     E->build_s = now() - t0;
+    E->build_cpu = proc_cpu() - c0;
     E->bytes = __atomic_load_n(&embree_bytes, __ATOMIC_RELAXED) - before;
     return 1;
 }
@@ -448,16 +456,19 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
                inc[0].o[2], inc[0].d[0], inc[0].d[1], inc[0].d[2]);
 
     /* Builds: median of 3 (after one warm-up) at 1 and 2 threads. */
-    double lbuild[3] = { 0, 0, 0 }, ebuild[3] = { 0, 0, 0 };
+    double lbuild[3] = { 0, 0, 0 }, ebuild[3] = { 0, 0, 0 }, lbuild_cpu[3] = { 0, 0, 0 },
+           ebuild_cpu[3] = { 0, 0, 0 };
     lz_mesh_accel *acc = NULL;
     for (int th = 1; th <= 2; th++) {
-        double bt[5];
+        double bt[5], bc[5];
         for (int r = 0; r < 4; r++) {
-            double t0 = now();
+            double t0 = now(), c0 = proc_cpu();
             lz_mesh_accel *a = lz_mesh_accel_build(&m, th);
             double dt = now() - t0;
-            if (r > 0)
+            if (r > 0) {
                 bt[r - 1] = dt;
+                bc[r - 1] = proc_cpu() - c0;
+            }
             if (acc && lz_mesh_accel_hash(a) != lz_mesh_accel_hash(acc))
                 printf("   WARNING: the tree differs between builds\n");
             if (!acc)
@@ -466,6 +477,7 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
                 lz_mesh_accel_free(a);
         }
         lbuild[th] = median(bt, 3);
+        lbuild_cpu[th] = median(bc, 3);
     }
     size_t mesh_bytes = lz_mesh_arrays_bytes(&m), tree_bytes = lz_mesh_accel_bytes(acc);
     lz_mesh_accel_stats st;
@@ -476,18 +488,21 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
 #ifdef LZ_BENCH_EMBREE
     ebvh E[3];
     for (int th = 1; th <= 2; th++) {
-        double bt[3];
+        double bt[3], bc[3];
         for (int r = 0; r < 4; r++) {
             ebvh e;
             embree_build(&e, &m, th);
-            if (r > 0)
+            if (r > 0) {
                 bt[r - 1] = e.build_s;
+                bc[r - 1] = e.build_cpu;
+            }
             if (r < 3)
                 embree_free(&e);
             else
                 E[th] = e;
         }
         ebuild[th] = median(bt, 3);
+        ebuild_cpu[th] = median(bc, 3);
     }
     double ebpt = (double)E[1].bytes / m.ntris;
 #endif
@@ -576,6 +591,11 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
 #ifdef LZ_BENCH_EMBREE
     printf("   embree medium: %.3f s (1T) %.3f s (2T)   luz/E: %.2f (1T) %.2f (2T)", ebuild[1], ebuild[2],
            lbuild[1] / ebuild[1], lbuild[2] / ebuild[2]);
+#endif
+    printf("\n   build CPU time (all threads) luz: %.3f s (1T) %.3f s (2T)", lbuild_cpu[1], lbuild_cpu[2]);
+#ifdef LZ_BENCH_EMBREE
+    printf("   embree: %.3f s (1T) %.3f s (2T)   luz/E: %.2f (1T)", ebuild_cpu[1], ebuild_cpu[2],
+           lbuild_cpu[1] / ebuild_cpu[1]);
 #endif
     printf("\n   load + build (2T): %.3f s\n", load_s + lbuild[2]);
     printf("   memory luz: %.1f B/tri total (mesh arrays %.1f + tree %.1f)", (double)(mesh_bytes + tree_bytes) / m.ntris,
