@@ -402,7 +402,7 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
     float scale[3];
     int live[3];
     /* Small nodes get fewer bins: the bins' setup and sweep would cost more than the binning. */
-    const int nb = nprim >= 2 * NBINS ? NBINS : (nprim < 8 ? 4 : (int)nprim / 2);
+    const int nb = nprim >= NBINS ? NBINS : (nprim < 4 ? 4 : (int)nprim);
     for (int a = 0; a < 3; a++) {
         float ext = t->cbounds.hi[a] - t->cbounds.lo[a];
         live[a] = ext > 0.0f && isfinite(ext);

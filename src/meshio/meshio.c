@@ -8,6 +8,11 @@
  * division of two exactly representable doubles (Clinger's fast path), so
  * the result is the correctly rounded double; longer forms go to strtod.
  */
+/* madvise and MADV_HUGEPAGE are outside POSIX: ask glibc for them in this file only. */
+#if defined(__linux__) && !defined(_DEFAULT_SOURCE)
+#define _DEFAULT_SOURCE 1
+#endif
+
 #include "meshio/meshio.h"
 
 #include <errno.h>
@@ -15,8 +20,26 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "meshio/meshio_internal.h"
+
+/* Big buffers on 2 MB pages where the kernel allows it (fewer page faults); free() them. */
+static void *big_alloc(size_t n)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (n >= ((size_t)4 << 20)) {
+        void *p = NULL;
+        if (posix_memalign(&p, (size_t)2 << 20, n) != 0)
+            return NULL;
+        madvise(p, n, MADV_HUGEPAGE);
+        return p;
+    }
+#endif
+    return malloc(n ? n : 1);
+}
 
 static const double pow10_exact[23] = { 1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                         1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
@@ -149,13 +172,14 @@ int lzm_reserve(lzm_buf *b, size_t n)
 {
     if (n <= b->cap)
         return 1;
-    size_t nc = b->cap ? b->cap : 1024;
+    /* A first reservation is exact (readers reserve the counts they checked); growth doubles. */
+    size_t nc = b->cap ? b->cap : (n > 1024 ? n : 1024);
     while (nc < n) {
         if (nc > ((size_t)-1) / 2 / b->elem)
             return 0;
         nc *= 2;
     }
-    void *np = realloc(b->p, nc * b->elem);
+    void *np = b->p ? realloc(b->p, nc * b->elem) : big_alloc(nc * b->elem);
     if (!np)
         return 0;
     b->p = np;
@@ -170,8 +194,26 @@ void lzm_buf_free(lzm_buf *b)
     b->n = b->cap = 0;
 }
 
+/* Gives back what a grown buffer holds beyond its size. */
+static void shrink(lzm_buf *b)
+{
+    if (b->p && b->cap > b->n + 1024) {
+        void *np = realloc(b->p, (b->n ? b->n : 1) * b->elem);
+        if (np) {
+            b->p = np;
+            b->cap = b->n;
+        }
+    }
+}
+
 int lzm_finish(lz_mesh *m, lzm_buf *verts, lzm_buf *tris, lzm_buf *normals, lzm_buf *nidx)
 {
+    shrink(verts);
+    shrink(tris);
+    if (normals)
+        shrink(normals);
+    if (nidx)
+        shrink(nidx);
     size_t nt = tris->n / 3;
     uint8_t *flat = malloc(nt ? nt : 1);
     if (!flat) {
@@ -277,7 +319,7 @@ int lz_mesh_load(const char *path, lz_mesh *m, lz_diag_list *diag)
     }
     if (size >= 0) {
         cap = (size_t)size + 1;
-        buf = malloc(cap);
+        buf = big_alloc(cap);
         if (!buf) {
             fclose(f);
             lz_diag_add(diag, LUZ_SEVERITY_ERROR, path, 0, 0, "out of memory reading %ld bytes", size);
