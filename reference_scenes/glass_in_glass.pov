@@ -7,8 +7,10 @@ camera { location <0, 1.8, -4.5> look_at <0, 1.1, 0> right x*image_width/image_h
 background { rgb <0.3, 0.35, 0.5> }
 light_source { <-3, 6, -5>, rgb 1 }
 light_source { <4, 3, -3>, rgb 0.3 }
-plane { y, -0.01 pigment { checker rgb 0.9 rgb <0.15, 0.3, 0.5> scale 0.4 } }
-plane { -z, -3.01 pigment { checker rgb <0.9, 0.7, 0.3> rgb 0.95 scale 0.5 } }
+// A finite floor and wall: infinite ones put grazing exit rays on checker squares thousands
+// of units away, where the square depends on the 10th digit of the ray (chaotic pixels).
+box { <-12, -1, -12>, <12, -0.01, 12> pigment { checker rgb 0.9 rgb <0.15, 0.3, 0.5> scale 0.4 } }
+box { <-12, -0.01, 3.01>, <12, 12, 3.5> pigment { checker rgb <0.9, 0.7, 0.3> rgb 0.95 scale 0.5 } }
 sphere { <0, 1.2, 0>, 1.2
   pigment { rgbf <0.95, 1, 0.97, 0.97> }
   finish { ambient 0 diffuse 0 phong 0.6 phong_size 100 reflection { 0.03, 1 fresnel on } }
