@@ -42,6 +42,39 @@ shq() {
     printf "'%s'" "$(printf '%s' "$1" | sed "s/'/'\\\\''/g")"
 }
 
+# check_cache_pixels: the manifest's `cache:N` exemption. Every pixel over max_abs must be
+# one that POV-Ray's shadow cache (povray-semantics.md 6.3) changed: rendered alone by
+# POV-Ray (so the cache starts empty) it must agree with luz within 2/65535. Live only;
+# against committed references the pixels can only be counted. Sets status and note.
+check_cache_pixels() {
+    lim=$maxabs
+    [ "$lim" = - ] && lim=257
+    xc_diff_pixels "$base.pov.ppm" "$base.luz.ppm" "$w" "$h" "$lim" >"$base.cache.txt"
+    nover=$(wc -l <"$base.cache.txt" | tr -d ' ')
+    [ "$nover" -eq 0 ] && return 0
+    if [ "$mode" != live ]; then
+        note="${note:+$note; }$nover pixel(s) over max_abs exempt as shadow-cache pixels (not verified: no live POV-Ray)"
+        return 0
+    fi
+    bad=
+    while read -r px py pd; do
+        xc_render_pov_pixel "$scene" "$base.px.ppm" "$w" "$h" "$px" "$py" "$popts" "$base.px.log" ||
+            { bad="$bad $px,$py(povray failed)"; continue; }
+        a=$(xc_pixel "$base.px.ppm" "$w" "$h" "$px" "$py")
+        b=$(xc_pixel "$base.luz.ppm" "$w" "$h" "$px" "$py")
+        if ! echo "$a $b" | awk '{ for (c = 1; c <= 3; c++) { d = $c - $(c + 3); if (d < 0) d = -d; if (d > 2) exit 1 } }'; then
+            bad="$bad $px,$py(pov alone $a, luz $b)"
+        fi
+    done <"$base.cache.txt"
+    rm -f "$base.px.ppm"
+    if [ -n "$bad" ]; then
+        status=FAIL
+        note="${note:+$note; }not explained by the shadow cache:$bad"
+    else
+        note="${note:+$note; }$nover pixel(s) over max_abs, each confirmed as a shadow-cache pixel (POV-Ray rendering that pixel alone agrees with luz)"
+    fi
+}
+
 # ---- one scene (run by the parallel driver below) ----
 # run_one MODE NAME, MODE is live|refs|references. Writes $OUT/NAME.res and prints one line.
 run_one() {
@@ -103,7 +136,11 @@ run_one() {
         set --
         [ "$maxabs" = - ] || set -- "$@" --max-abs "$maxabs"
         [ "$maxover2" = - ] || set -- "$@" --max-over2 "$maxover2"
-        [ "$allow" = - ] || set -- "$@" --allow "$allow"
+        case $allow in
+        -) ;;
+        cache:*) set -- "$@" --allow "${allow#cache:}" ;;
+        *) set -- "$@" --allow "$allow" ;;
+        esac
         res=$("$IMGDIFF" --diff "$base.diff.png" --json "$@" "$base.pov.ppm" "$base.luz.ppm" 2>"$base.diff.log")
         dst=$?
         metrics=$(printf '%s\n' "$res" | awk '/^imgdiff: / { sub(/^imgdiff: [^ ]* vs [^ ]* /, ""); print; exit }')
@@ -113,6 +150,7 @@ run_one() {
         1) status=FAIL ;;
         *) note="${note:+$note; }imgdiff exit $dst: $(xc_log_head "$base.diff.log" 3 | tr '\n' ' ')" ;;
         esac
+        case $allow in cache:*) [ $status = PASS ] && check_cache_pixels ;; esac
     fi
     # Web-viewable images (sRGB-encoded, so dark linear values are visible).
     [ -s "$base.pov.ppm" ] && "$IMGDIFF" --convert "$base.pov.ppm" "$base.pov.png" --srgb >/dev/null 2>&1

@@ -60,7 +60,7 @@ xc_render_pov() {
     _t0=$(xc_now_ms)
     # shellcheck disable=SC2086
     "$POVRAY" +I"$_sc" +O"$_out" +W"$_w" +H"$_h" -A -D -GA +FP16 File_Gamma=1.0 +WT1 \
-        +L"$_dir" $_extra >"$_log" 2>&1
+        +L"$_dir" $_extra </dev/null >"$_log" 2>&1
     _st=$?
     _t1=$(xc_now_ms)
     XC_MS=$((_t1 - _t0))
@@ -72,7 +72,7 @@ xc_render_pov() {
         # -GA also silences the parser's message; run again with the streams on to get it.
         # shellcheck disable=SC2086
         "$POVRAY" +I"$_sc" +O"$_out.err.ppm" +W"$_w" +H"$_h" -A -D +GA +FP16 File_Gamma=1.0 +WT1 \
-            +L"$_dir" $_extra >>"$_log" 2>&1
+            +L"$_dir" $_extra </dev/null >>"$_log" 2>&1
         rm -f "$_out.err.ppm"
     fi
     return $_st
@@ -89,7 +89,7 @@ xc_render_luz() {
         return 127
     fi
     _t0=$(xc_now_ms)
-    "$LUZ" "$_sc" -o "$_out" -W "$_w" -H "$_h" --bits 16 --linear -q -t "$LUZ_THREADS" \
+    "$LUZ" "$_sc" -o "$_out" -W "$_w" -H "$_h" --bits 16 --linear -q -t "$LUZ_THREADS" </dev/null \
         >"$_log" 2>&1
     _st=$?
     _t1=$(xc_now_ms)
@@ -155,4 +155,52 @@ xc_img_cell() {
         printf '<figure><div style="width:%spx;height:%spx;border:1px dashed #c22;display:flex;align-items:center;justify-content:center">no image</div><figcaption>%s</figcaption></figure>\n' \
             "$3" "$4" "$2"
     fi
+}
+
+# ---- pixel-level checks (for the shadow-cache exemption, see crosscheck.sh) ----
+
+# xc_pixel FILE W H X Y: the 16-bit RGB of one pixel of a binary 16-bit PPM ("r g b").
+# The pixel data is the last W*H*6 bytes, whatever the header's comment lines.
+xc_pixel() {
+    _sz=$(wc -c <"$1" | tr -d ' ')
+    _off=$((_sz - $2 * $3 * 6 + ($5 * $2 + $4) * 6))
+    od -An -v -tu1 -j "$_off" -N 6 "$1" | awk '{ print $1 * 256 + $2, $3 * 256 + $4, $5 * 256 + $6 }'
+}
+
+# xc_diff_pixels A B W H THR: "x y d" for every pixel whose largest channel difference d
+# exceeds THR (16-bit PPMs of the same size).
+xc_diff_pixels() {
+    _n=$(($3 * $4 * 6))
+    tail -c "$_n" "$1" | od -An -v -tu1 >"$1.od"
+    tail -c "$_n" "$2" | od -An -v -tu1 >"$2.od"
+    paste -d' ' "$1.od" "$2.od" | awk -v w="$3" -v thr="$5" '
+    BEGIN { pos = 0; m = 0 }
+    {
+        h = NF / 2
+        for (k = 1; k <= h; k++) {
+            i = pos + k - 1
+            c = int(i / 2) % 3; hi = (i % 2 == 0)
+            if (hi) { va = $k * 256; vb = $(k + h) * 256 }
+            else {
+                va += $k; vb += $(k + h); d = va - vb; if (d < 0) d = -d
+                if (d > m) m = d
+                if (c == 2) { if (m > thr) { p = int(i / 6); print p % w, int(p / w), m }; m = 0 }
+            }
+        }
+        pos += h
+    }'
+    rm -f "$1.od" "$2.od"
+}
+
+# xc_render_pov_pixel SCENE OUT W H X Y OPTS LOG: render only pixel (X,Y) (0-based) with
+# POV-Ray, so its shadow cache (povray-semantics.md 6.3) starts empty for that pixel.
+# POV-Ray reads a start/end value of 0..1 as a fraction, so column or row 1 is asked for
+# as the range 0.0 (the first) to 2: the wanted pixel is still the first one traced.
+xc_render_pov_pixel() {
+    _sc=$(($5 + 1)) _ec=$(($5 + 1)) _sr=$(($6 + 1)) _er=$(($6 + 1))
+    [ $_sc -eq 1 ] && _sc=0.0 _ec=2
+    [ $_sr -eq 1 ] && _sr=0.0 _er=2
+    xc_render_pov "$1" "$2" "$3" "$4" "$(
+        [ "$7" = - ] || printf '%s,' "$7"
+    )+SC$_sc,+EC$_ec,+SR$_sr,+ER$_er" "$8"
 }
