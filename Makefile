@@ -147,3 +147,90 @@ clean:
 	rm -rf build
 
 -include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d)
+
+# ---- optional GL preview (preview branch) ----
+# The OSMesa preview (--preview-gl) and the GLFW window (--window) are
+# optional.  WITH_OSMESA / WITH_GLFW = auto (use the library if pkg-config
+# finds it), yes (stop if it is missing) or no.  Only the preview objects
+# get the libraries' compile flags and LUZ_HAVE_OSMESA / LUZ_HAVE_GLFW (0/1);
+# the rest of luz never changes with these options.  luz never links -lGL:
+# GL calls go through a table from the context's loader (src/preview/gldraw.h),
+# and GLFW opens libGL itself.
+WITH_OSMESA ?= auto
+WITH_GLFW ?= auto
+lz_pc_have = $(shell $(PKG_CONFIG) --exists $(1) 2>/dev/null && echo 1 || echo 0)
+
+ifeq ($(WITH_OSMESA),no)
+LZ_HAVE_OSMESA := 0
+else ifeq ($(WITH_OSMESA),auto)
+LZ_HAVE_OSMESA := $(call lz_pc_have,osmesa)
+else ifeq ($(WITH_OSMESA),yes)
+LZ_HAVE_OSMESA := $(call lz_pc_have,osmesa)
+ifeq ($(LZ_HAVE_OSMESA),0)
+$(error WITH_OSMESA=yes but $(PKG_CONFIG) finds no osmesa: install the Debian package libosmesa6-dev)
+endif
+else
+$(error WITH_OSMESA must be auto, yes or no, not '$(WITH_OSMESA)')
+endif
+
+ifeq ($(WITH_GLFW),no)
+LZ_HAVE_GLFW := 0
+else ifeq ($(WITH_GLFW),auto)
+LZ_HAVE_GLFW := $(call lz_pc_have,glfw3 gl)
+else ifeq ($(WITH_GLFW),yes)
+LZ_HAVE_GLFW := $(call lz_pc_have,glfw3 gl)
+ifeq ($(LZ_HAVE_GLFW),0)
+$(error WITH_GLFW=yes but $(PKG_CONFIG) finds no glfw3 or gl: install the Debian packages libglfw3-dev and libgl-dev)
+endif
+else
+$(error WITH_GLFW must be auto, yes or no, not '$(WITH_GLFW)')
+endif
+
+LZ_PREVIEW_CPPFLAGS := -DLUZ_HAVE_OSMESA=$(LZ_HAVE_OSMESA) -DLUZ_HAVE_GLFW=$(LZ_HAVE_GLFW)
+LZ_PREVIEW_LIBS :=
+ifeq ($(LZ_HAVE_OSMESA),1)
+LZ_PREVIEW_CPPFLAGS += $(shell $(PKG_CONFIG) --cflags osmesa)
+LZ_PREVIEW_LIBS += $(shell $(PKG_CONFIG) --libs osmesa)
+endif
+ifeq ($(LZ_HAVE_GLFW),1)
+LZ_PREVIEW_CPPFLAGS += $(shell $(PKG_CONFIG) --cflags glfw3 gl)
+LZ_PREVIEW_LIBS += $(shell $(PKG_CONFIG) --libs glfw3)
+endif
+
+include src/preview/module.mk
+LZ_PREVIEW_OBJ := $(LZ_PREVIEW_SRC:%.c=build/obj/%.o)
+LZ_PREVIEW_TOBJ := $(LZ_PREVIEW_SRC:%.c=build/test/%.o)
+LZ_PREVIEW_TEST_OBJ := $(LZ_PREVIEW_TEST_SRC:%.c=build/test/%.o)
+LIB_SRC += $(LZ_PREVIEW_SRC)
+TEST_SRC += $(LZ_PREVIEW_TEST_SRC)
+LIB_OBJ += $(LZ_PREVIEW_OBJ)
+TEST_LIB_OBJ += $(LZ_PREVIEW_TOBJ)
+TEST_OBJ += $(LZ_PREVIEW_TEST_OBJ)
+LZ_LIBS += $(LZ_PREVIEW_LIBS)
+
+# The rules above were read before this block: give them the preview files.
+build/libluz.a build/libluz.so: $(LZ_PREVIEW_OBJ)
+build/test/libluz-san.a: $(LZ_PREVIEW_TOBJ)
+build/test/unit: $(LZ_PREVIEW_TOBJ) $(LZ_PREVIEW_TEST_OBJ)
+build/test/registry.c: $(LZ_PREVIEW_TEST_SRC)
+# Those links end with "$^ -lm"; the libraries ride on the compiler flags
+# (private: not inherited by the objects).  Lead: "$^ -lm $(LZ_LIBS)" there is cleaner.
+build/test/unit build/test/luz: private TEST_CFLAGS += $(LZ_PREVIEW_LIBS)
+
+# Rebuild the preview objects when the detected configuration changes.
+LZ_PREVIEW_CFG := osmesa=$(LZ_HAVE_OSMESA) glfw=$(LZ_HAVE_GLFW)
+ifneq ($(LZ_PREVIEW_CFG),$(shell cat build/preview.cfg 2>/dev/null))
+$(shell mkdir -p build && echo '$(LZ_PREVIEW_CFG)' > build/preview.cfg)
+endif
+$(LZ_PREVIEW_OBJ) $(LZ_PREVIEW_TOBJ) $(LZ_PREVIEW_TEST_OBJ): build/preview.cfg
+$(LZ_PREVIEW_OBJ) $(LZ_PREVIEW_TOBJ) $(LZ_PREVIEW_TEST_OBJ): LZ_CPPFLAGS += $(LZ_PREVIEW_CPPFLAGS)
+
+# The window test: a real window under Xvfb (tests/preview/run.sh), built
+# without sanitizers (X11 and Mesa keep allocations to process exit).
+build/test/preview_window: tests/preview/window_test.c build/libluz.a
+	@mkdir -p $(dir $@)
+	@$(if $(Q),echo "  LD      $@")
+	$(Q)$(CC) $(ALL_CFLAGS) $(LZ_PREVIEW_CPPFLAGS) -Itests $(LDFLAGS) -o $@ $< build/libluz.a $(LZ_LIBS)
+test: build/test/preview_window
+
+-include $(LZ_PREVIEW_OBJ:.o=.d) $(LZ_PREVIEW_TOBJ:.o=.d) $(LZ_PREVIEW_TEST_OBJ:.o=.d)

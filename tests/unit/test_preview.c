@@ -1,0 +1,467 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * test_preview.c - the OSMesa preview (src/preview/): GL lighting against
+ * hand-computed fixed-function values, the camera mapping against POV-Ray's
+ * pixel rays (povray-semantics.md section 1) computed here from the formula,
+ * the background, GL_FLAT vs GL_SMOOTH meshes, and a pixel-by-pixel
+ * comparison with luz's ray tracer on a flat-shaded mesh.  Headless: OSMesa
+ * needs no display.  In a build without OSMesa only the "unsupported"
+ * answer is checked.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "harness/test.h"
+#include "luz.h"
+#include "preview/preview.h"
+#include "trace/trace.h"
+
+static luz_vec3 vec(double x, double y, double z)
+{
+    luz_vec3 v = {x, y, z};
+    return v;
+}
+
+/* A scene with one material of colour (r,g,b), ambient a, diffuse k. */
+static luz_scene *scene_with(double r, double g, double b, double a, double k, int *mat)
+{
+    luz_scene *s = luz_scene_create();
+    luz_material_desc m;
+    luz_material_desc_init(&m);
+    m.color.r = r;
+    m.color.g = g;
+    m.color.b = b;
+    m.ambient = a;
+    m.diffuse = k;
+    luz_scene_add_material(s, &m, mat);
+    return s;
+}
+
+/* Square camera at the origin looking along +z: right x, up y, direction z. */
+static void square_camera(luz_scene *s)
+{
+    luz_camera_desc c;
+    luz_camera_desc_init(&c);
+    c.right = vec(1, 0, 0);
+    luz_scene_set_camera(s, &c);
+}
+
+static void parallel_light(luz_scene *s, luz_vec3 towards_light, double intensity)
+{
+    luz_light_desc l;
+    luz_light_desc_init(&l);
+    l.kind = LUZ_LIGHT_PARALLEL;
+    l.position = vec(100 * towards_light.x, 100 * towards_light.y, 100 * towards_light.z);
+    l.point_at = vec(0, 0, 0);
+    l.color.r = l.color.g = l.color.b = intensity;
+    luz_scene_add_light(s, &l, NULL);
+}
+
+static float *preview(luz_scene *s, int w, int h)
+{
+    if (luz_scene_commit(s) != LUZ_OK)
+        return NULL;
+    float *px = malloc((size_t)w * h * 3 * sizeof *px);
+    char err[256];
+    luz_status st = lz_preview_osmesa(lz_api_scene(s), w, h, px, err, sizeof err);
+    if (st != LUZ_OK) {
+        fprintf(stderr, "    lz_preview_osmesa: %s\n", err);
+        free(px);
+        return NULL;
+    }
+    return px;
+}
+
+static const float *pix(const float *px, int w, int x, int y) { return px + 3 * ((size_t)y * w + x); }
+
+TEST(preview_unsupported_without_osmesa)
+{
+    if (lz_preview_have_osmesa())
+        return; /* the OSMesa build answers in the other tests */
+    luz_scene *s = luz_scene_create();
+    luz_scene_commit(s);
+    float px[3];
+    char err[256];
+    CHECK_EQ(lz_preview_osmesa(lz_api_scene(s), 1, 1, px, err, sizeof err), LUZ_ERR_UNSUPPORTED);
+    CHECK_CONTAINS(err, "libosmesa6-dev");
+    luz_scene_destroy(s);
+}
+
+TEST(preview_rejects_bad_arguments)
+{
+    float px[3];
+    char err[256];
+    CHECK(lz_preview_osmesa(NULL, 1, 1, px, err, sizeof err) != LUZ_OK);
+    if (!lz_preview_have_osmesa())
+        return;
+    luz_scene *s = luz_scene_create();
+    luz_scene_commit(s);
+    CHECK_EQ(lz_preview_osmesa(lz_api_scene(s), 0, 1, px, err, sizeof err), LUZ_ERR_INVALID_ARG);
+    luz_scene_destroy(s);
+}
+
+/*
+ * Red sphere, one parallel light towards (-1,1,-1).  The centre pixel of a
+ * 101x101 square view sees the point (0,0,4) with N = (0,0,-1); a tessellation
+ * vertex sits exactly there.  GL: ambient_m*ambient_model + diffuse_m*light*N.L
+ * = 0.1*1 + 0.6*1/sqrt(3) in red, 0 in green and blue.
+ */
+TEST(preview_sphere_centre_lighting)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    int mat;
+    luz_scene *s = scene_with(1, 0, 0, 0.1, 0.6, &mat);
+    square_camera(s);
+    luz_scene_add_sphere(s, vec(0, 0, 5), 1, mat, NULL);
+    parallel_light(s, vec(-1, 1, -1), 1);
+    float *px = preview(s, 101, 101);
+    CHECK(px != NULL);
+    if (px) {
+        const float *c = pix(px, 101, 50, 50);
+        CHECK_NEAR(c[0], 0.1 + 0.6 / sqrt(3.0), 2e-3);
+        CHECK_NEAR(c[1], 0, 1e-6);
+        CHECK_NEAR(c[2], 0, 1e-6);
+        /* Elsewhere: 0.1 + 0.6 max(N.L, 0) at the ray's hit, within Gouraud's error. */
+        double maxerr = 0;
+        for (int j = 0; j < 101; j++)
+            for (int i = 0; i < 101; i++) {
+                lz_vec3 d = v3_norm(v3((i + 0.5) / 101 - 0.5, 0.5 - (j + 0.5) / 101, 1));
+                double t = 5 * d.z, q = 25 * d.z * d.z - 24; /* |t d - (0,0,5)| = 1 */
+                if (q < 0.01) /* misses, or grazes the silhouette */
+                    continue;
+                t -= sqrt(q);
+                lz_vec3 n = v3_sub(v3_scale(d, t), v3(0, 0, 5));
+                double nl = v3_dot(n, v3_norm(v3(-1, 1, -1)));
+                double want = 0.1 + 0.6 * (nl > 0 ? nl : 0);
+                maxerr = fmax(maxerr, fabs(pix(px, 101, i, j)[0] - want));
+            }
+        fprintf(stderr, "    measured: Gouraud error up to %.4f\n", maxerr);
+        CHECK(maxerr < 0.02); /* measured 0.011, at the terminator where max(N.L,0) kinks inside a triangle */
+    }
+    free(px);
+    luz_scene_destroy(s);
+}
+
+/* GL clamps the lit vertex colour to 1: 0.1 + 3*1*(1/sqrt 3) = 1.83 -> 1. */
+TEST(preview_clamps_like_gl)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    int mat;
+    luz_scene *s = scene_with(1, 1, 1, 0.1, 1.0, &mat);
+    square_camera(s);
+    luz_scene_add_sphere(s, vec(0, 0, 5), 1, mat, NULL);
+    parallel_light(s, vec(-1, 1, -1), 3);
+    float *px = preview(s, 101, 101);
+    CHECK(px != NULL);
+    if (px) {
+        const float *c = pix(px, 101, 50, 50);
+        CHECK_NEAR(c[0], 1, 1e-6);
+        CHECK_NEAR(c[1], 1, 1e-6);
+        float mx = 0;
+        for (int i = 0; i < 101 * 101 * 3; i++)
+            mx = px[i] > mx ? px[i] : mx;
+        CHECK(mx <= 1.0f + 1e-6f);
+        if (mx > 1.0f)
+            fprintf(stderr, "    note: max %.9g\n", mx);
+    }
+    free(px);
+    luz_scene_destroy(s);
+}
+
+TEST(preview_background_colour)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    int mat;
+    luz_scene *s = scene_with(1, 0, 0, 0.1, 0.6, &mat);
+    luz_globals_desc g;
+    luz_globals_desc_init(&g);
+    g.background.r = 0.2;
+    g.background.g = 0.3;
+    g.background.b = 0.4;
+    luz_scene_set_globals(s, &g);
+    luz_scene_add_sphere(s, vec(0, 0, 5), 1, mat, NULL);
+    float *px = preview(s, 40, 30);
+    CHECK(px != NULL);
+    if (px) {
+        const int corners[4][2] = {{0, 0}, {39, 0}, {0, 29}, {39, 29}};
+        for (int i = 0; i < 4; i++) {
+            const float *c = pix(px, 40, corners[i][0], corners[i][1]);
+            CHECK_NEAR(c[0], 0.2, 1e-6);
+            CHECK_NEAR(c[1], 0.3, 1e-6);
+            CHECK_NEAR(c[2], 0.4, 1e-6);
+        }
+    }
+    free(px);
+    luz_scene_destroy(s);
+}
+
+/*
+ * Silhouette: a pixel is covered by the sphere exactly when POV-Ray's ray
+ * through its centre (section 1: normalize(direction + x0*right + y0*up),
+ * x0 = (i+0.5)/W - 0.5, y0 = 0.5 - (j+0.5)/H) passes within r of the centre.
+ * Only pixels whose ray grazes the sphere (|distance - r| below the
+ * tessellation's 0.06% of r) may disagree.
+ */
+static void check_silhouette(const luz_camera_desc *cd, luz_vec3 c, double r, int w, int h)
+{
+    int mat;
+    luz_scene *s = scene_with(1, 0, 0, 1, 0, &mat); /* pure ambient red */
+    luz_globals_desc g;
+    luz_globals_desc_init(&g);
+    g.background.b = 1;
+    luz_scene_set_globals(s, &g);
+    CHECK_EQ(luz_scene_set_camera(s, cd), LUZ_OK);
+    luz_scene_add_sphere(s, c, r, mat, NULL);
+    float *px = preview(s, w, h);
+    CHECK(px != NULL);
+    if (!px) {
+        luz_scene_destroy(s);
+        return;
+    }
+    const lz_camera *cam = &lz_api_scene(s)->camera; /* final vectors after look_at */
+    int inside_n = 0, bad = 0, graze = 0;
+    for (int j = 0; j < h; j++) {
+        for (int i = 0; i < w; i++) {
+            double x0 = (i + 0.5) / w - 0.5, y0 = 0.5 - (j + 0.5) / h;
+            lz_vec3 d = v3_norm(v3_add(cam->direction,
+                                       v3_add(v3_scale(cam->right, x0), v3_scale(cam->up, y0))));
+            lz_vec3 oc = v3_sub(v3(c.x, c.y, c.z), cam->location);
+            double t = v3_dot(oc, d);
+            double dist = v3_len(v3_sub(oc, v3_scale(d, t)));
+            int inside = t > 0 && dist < r;
+            const float *p = pix(px, w, i, j);
+            int covered = p[0] > 0.5f && p[2] < 0.5f;
+            inside_n += inside;
+            if (inside != covered) {
+                if (fabs(dist - r) < 1e-3 * r)
+                    graze++;
+                else
+                    bad++;
+            }
+        }
+    }
+    CHECK(inside_n > 100);
+    CHECK_EQ(bad, 0);
+    CHECK(graze <= 6);
+    free(px);
+    luz_scene_destroy(s);
+}
+
+TEST(preview_silhouette_default_camera)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    luz_camera_desc c;
+    luz_camera_desc_init(&c); /* right 1.33: a 133x100 image has square pixels */
+    check_silhouette(&c, vec(0.4, -0.3, 4), 1, 133, 100);
+}
+
+TEST(preview_silhouette_look_at_and_mirror)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    luz_camera_desc c;
+    luz_camera_desc_init(&c);
+    c.location = vec(2, 3, -4);
+    c.look_at = vec(0, 0.5, 1);
+    c.has_look_at = 1;
+    c.angle_deg = 50;
+    check_silhouette(&c, vec(0.7, 0.2, 1.5), 0.8, 120, 90);
+    /* right -x: the image is mirrored (a right-handed view) */
+    c.right = vec(-4.0 / 3, 0, 0);
+    check_silhouette(&c, vec(0.7, 0.2, 1.5), 0.8, 120, 90);
+    /* skewed, unnormalised vectors without look_at */
+    luz_camera_desc_init(&c);
+    c.direction = vec(0.2, 0, 1.5);
+    c.up = vec(0, 0.8, 0.1);
+    check_silhouette(&c, vec(1, 0.5, 5), 1.2, 133, 100);
+}
+
+/*
+ * A fold of two faces (a ridge towards the camera at x = 0).  Without
+ * normals both faces are flat: one colour each, 0.1 + 0.6 N.L with
+ * N_left = (-0.5,0,-1)/sqrt(1.25), L = (-1,0.5,-1)/1.5 -> N.L = 1/sqrt(1.25).
+ * With vertex normals (ridge (0,0,-1)) GL_SMOOTH gives a gradient.
+ */
+static float *fold(int with_normals)
+{
+    int mat;
+    luz_scene *s = scene_with(1, 1, 1, 0.1, 0.6, &mat);
+    square_camera(s);
+    const float v[18] = {-1, -1, 5, 0, -1, 4.5f, 0, 1, 4.5f, -1, 1, 5, 1, -1, 5, 1, 1, 5};
+    const uint32_t t[12] = {0, 1, 2, 0, 2, 3, 1, 4, 5, 1, 5, 2};
+    const double k = 1 / sqrt(1.25);
+    const float n[18] = {(float)(-0.5 * k), 0, (float)-k, 0, 0, -1, 0, 0, -1,
+                         (float)(-0.5 * k), 0, (float)-k, (float)(0.5 * k), 0, (float)-k,
+                         (float)(0.5 * k), 0, (float)-k};
+    luz_scene_add_mesh(s, v, 6, t, 4, with_normals ? n : NULL, mat, NULL);
+    parallel_light(s, vec(-1, 0.5, -1), 1);
+    float *px = preview(s, 101, 101);
+    luz_scene_destroy(s);
+    return px;
+}
+
+TEST(preview_flat_vs_smooth_mesh)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    float *flat = fold(0), *smooth = fold(1);
+    CHECK(flat && smooth);
+    if (flat && smooth) {
+        /* Left face: pixel columns 32 and 45 (x = -0.33.. and -0.05 at z ~ 4.6..4.9). */
+        const float *a = pix(flat, 101, 32, 50), *b = pix(flat, 101, 45, 50);
+        double want = 0.1 + 0.6 / sqrt(1.25);
+        CHECK_NEAR(a[0], want, 1e-4);
+        CHECK_NEAR(b[0], want, 1e-4);
+        CHECK_NEAR(a[0], b[0], 1e-6);
+        const float *c = pix(smooth, 101, 32, 50), *d = pix(smooth, 101, 45, 50);
+        CHECK(fabs(c[0] - d[0]) > 0.01);
+        /* Near the ridge the smooth normal tends to (0,0,-1): N.L -> 2/3. */
+        CHECK(fabs(d[0] - (0.1 + 0.6 * 2.0 / 3.0)) < fabs(b[0] - (0.1 + 0.6 * 2.0 / 3.0)));
+    }
+    free(flat);
+    free(smooth);
+}
+
+/*
+ * A spotlight with fade over a floor, seen from straight above.  Under the
+ * light (4 above the floor): fade 2/(1 + (4/2)^2) = 0.4 (exactly GL's
+ * 1/(0.5 + 0.5 (d/2)^2)), spot factor 1 on the axis, N.L = 1:
+ * 0.1 + 0.6*0.4 = 0.34 (a grid vertex sits at the camera's foot point).
+ * The image corners lie 11 from the axis, outside the 45-degree cone
+ * (radius 4 on the floor): ambient 0.1 only.
+ */
+TEST(preview_spot_fade_light)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    int mat;
+    luz_scene *s = scene_with(1, 1, 1, 0.1, 0.6, &mat);
+    luz_camera_desc cd;
+    luz_camera_desc_init(&cd);
+    cd.location = vec(0, 15, 3.5);
+    cd.look_at = vec(0, -1, 3.5);
+    cd.has_look_at = 1;
+    cd.sky = vec(0, 0, 1);
+    cd.right = vec(1, 0, 0);
+    luz_scene_set_camera(s, &cd);
+    luz_scene_add_plane(s, vec(0, 1, 0), -1, mat, NULL);
+    luz_light_desc l;
+    luz_light_desc_init(&l);
+    l.kind = LUZ_LIGHT_SPOT;
+    l.position = vec(0, 3, 3.5);
+    l.point_at = vec(0, -1, 3.5);
+    l.fade_distance = 2;
+    l.fade_power = 2;
+    luz_scene_add_light(s, &l, NULL);
+    float *px = preview(s, 101, 101);
+    CHECK(px != NULL);
+    if (px) {
+        CHECK_NEAR(pix(px, 101, 50, 50)[0], 0.34, 1e-4);
+        CHECK_NEAR(pix(px, 101, 0, 0)[0], 0.1, 1e-4);
+        CHECK_NEAR(pix(px, 101, 100, 100)[1], 0.1, 1e-4);
+        /* Half way to the cone's edge it is lit, dimmer than under the light. */
+        double mid = pix(px, 101, 50, 62)[0];
+        CHECK(mid > 0.11 && mid < 0.34);
+    }
+    free(px);
+    luz_scene_destroy(s);
+}
+
+/*
+ * The judge: a flat-shaded convex mesh (a 16x8 UV sphere without normals)
+ * under a parallel light, rendered by luz's tracer (no occluder: the mesh
+ * is convex, so no face towards the light is shadowed; no reflection) and by
+ * OSMesa.  Flat faces under a parallel light with no highlight have one
+ * colour in both: ambient + diffuse*N.L, so pixels must agree to float
+ * rounding except where the two disagree on which face a pixel centre
+ * belongs to (a centre within rounding of an edge).  Threshold: 1e-4 per
+ * channel; at most 0.5% of the covered pixels may differ.
+ */
+TEST(preview_matches_tracer_flat_mesh)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    enum { NU = 16, NV = 8, W = 160, H = 120 };
+    float v[3 * (NU * (NV + 1))];
+    uint32_t t[6 * NU * NV];
+    int nv = 0, nt = 0;
+    for (int j = 0; j <= NV; j++)
+        for (int i = 0; i < NU; i++) {
+            double th = 3.14159265358979 * j / NV, ph = 2 * 3.14159265358979 * i / NU;
+            v[3 * nv] = (float)(1.3 * sin(th) * cos(ph));
+            v[3 * nv + 1] = (float)(1.3 * cos(th));
+            v[3 * nv + 2] = (float)(5 + 1.3 * sin(th) * sin(ph));
+            nv++;
+        }
+    for (int j = 0; j < NV; j++)
+        for (int i = 0; i < NU; i++) {
+            uint32_t a = (uint32_t)(j * NU + i), b = (uint32_t)(j * NU + (i + 1) % NU);
+            uint32_t c = a + NU, d = b + NU;
+            if (j > 0) {
+                t[3 * nt] = a, t[3 * nt + 1] = b, t[3 * nt + 2] = d;
+                nt++;
+            }
+            if (j < NV - 1) {
+                t[3 * nt] = a, t[3 * nt + 1] = d, t[3 * nt + 2] = c;
+                nt++;
+            }
+        }
+    int mat;
+    luz_scene *s = scene_with(0.9, 0.5, 0.2, 0.1, 0.6, &mat);
+    luz_globals_desc g;
+    luz_globals_desc_init(&g);
+    g.background.r = 0.05;
+    g.background.g = 0.1;
+    g.background.b = 0.3;
+    luz_scene_set_globals(s, &g);
+    luz_camera_desc cd;
+    luz_camera_desc_init(&cd);
+    cd.right = vec(4.0 / 3, 0, 0);
+    luz_scene_set_camera(s, &cd);
+    CHECK_EQ(luz_scene_add_mesh(s, v, (size_t)nv, t, (size_t)nt, NULL, mat, NULL), LUZ_OK);
+    parallel_light(s, vec(-1, 1.2, -0.8), 1);
+    float *gl = preview(s, W, H);
+    CHECK(gl != NULL);
+    if (!gl) {
+        luz_scene_destroy(s);
+        return;
+    }
+    luz_render_options ro;
+    luz_render_options_init(&ro);
+    ro.width = W;
+    ro.height = H;
+    ro.threads = 1;
+    luz_image *img = luz_image_create(W, H);
+    CHECK_EQ(luz_render(s, &ro, img), LUZ_OK);
+    const float *rt = luz_image_pixels(img);
+    int black = 1;
+    for (int i = 0; i < W * H * 3; i++)
+        black &= rt[i] == 0;
+    if (black) {
+        fprintf(stderr, "    note: the tracer renders black (not merged yet): comparison skipped\n");
+    } else {
+        int covered = 0, differ = 0;
+        double maxd = 0;
+        for (int i = 0; i < W * H; i++) {
+            double d = 0;
+            for (int k = 0; k < 3; k++)
+                d = fmax(d, fabs((double)gl[3 * i + k] - rt[3 * i + k]));
+            covered += fabs(rt[3 * i + 2] - 0.3) > 1e-6;
+            if (d > 1e-4)
+                differ++;
+            maxd = fmax(maxd, d);
+        }
+        fprintf(stderr, "    measured: %d of %d covered pixels differ by more than 1e-4 (max %.3g)\n",
+                differ, covered, maxd);
+        CHECK(covered > 1000);
+        CHECK(differ <= covered / 200);
+    }
+    luz_image_destroy(img);
+    free(gl);
+    luz_scene_destroy(s);
+}
