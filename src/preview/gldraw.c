@@ -616,9 +616,14 @@ int lz_gl_draw_scene(const lz_gl *gl, const lz_scene *s, const lz_camera *cam, i
     }
     if (!(scale > 0))
         scale = fmax(1, v3_len(cam->direction));
-    double near = 0.9 * nearest;
-    if (!(near >= 1e-3 * scale))
-        near = 1e-3 * scale;
+    /*
+     * The near plane is in units of t, the multiple of `direction` (section
+     * 1): a point at distance D has t >= D / |direction + x0 right + y0 up|.
+     */
+    double raylen = v3_len(cam->direction) + 0.5 * v3_len(cam->right) + 0.5 * v3_len(cam->up);
+    double near = 0.9 * nearest / raylen;
+    if (!(near >= 1e-3 * scale / raylen))
+        near = 1e-3 * scale / raylen;
     double mv[16], pr[16];
     lz_gl_camera_matrices(cam, near, mv, pr);
 

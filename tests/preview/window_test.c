@@ -1,0 +1,145 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * window_test.c - `luz --window` in a real window (run under Xvfb by
+ * tests/preview/run.sh).  Opens the window on a small scene, waits for the
+ * progressive render to finish, reads the framebuffer back (glReadPixels)
+ * and compares it with the offscreen renders of the same scene:
+ *   - the shown image against luz_render's, encoded as the PNG writer
+ *     encodes (sRGB, 8 bits): must be identical;
+ *   - the GL preview drawn in the window (GLX) against lz_preview_osmesa's,
+ *     quantised to 8 bits: both are Mesa's fixed-function pipeline, so
+ *     they must agree within 2/255 on all but 0.5% of the pixels.
+ * Prints "skipped: ..." and "0 passed, 0 failed" when this build has no
+ * GLFW or no display can be opened.  Ends with "N passed, N failed".
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "image/image.h"
+#include "luz.h"
+#include "preview/preview.h"
+
+static int passed, failed;
+
+static void result(const char *name, int ok, const char *detail)
+{
+    printf("%s %s%s%s\n", ok ? "PASS" : "FAIL", name, detail[0] ? ": " : "", detail);
+    if (ok)
+        passed++;
+    else
+        failed++;
+}
+
+static luz_vec3 vec(double x, double y, double z)
+{
+    luz_vec3 v = {x, y, z};
+    return v;
+}
+
+static luz_scene *make_scene(void)
+{
+    luz_scene *s = luz_scene_create();
+    luz_globals_desc g;
+    luz_globals_desc_init(&g);
+    g.background = (luz_color){0.1, 0.2, 0.4};
+    luz_scene_set_globals(s, &g);
+    luz_camera_desc c;
+    luz_camera_desc_init(&c);
+    c.location = vec(0, 1, -4);
+    c.look_at = vec(0, 0, 0);
+    c.has_look_at = 1;
+    c.right = vec(4.0 / 3, 0, 0);
+    luz_scene_set_camera(s, &c);
+    luz_material_desc m;
+    luz_material_desc_init(&m);
+    m.color = (luz_color){0.9, 0.3, 0.2};
+    int red, grey;
+    luz_scene_add_material(s, &m, &red);
+    m.color = (luz_color){0.7, 0.7, 0.7};
+    luz_scene_add_material(s, &m, &grey);
+    luz_scene_add_sphere(s, vec(-0.6, 0, 0.5), 0.8, red, NULL);
+    luz_scene_add_box(s, vec(0.3, -1, -0.5), vec(1.3, 0.2, 0.5), grey, NULL);
+    luz_scene_add_plane(s, vec(0, 1, 0), -1, grey, NULL);
+    luz_light_desc l;
+    luz_light_desc_init(&l);
+    l.kind = LUZ_LIGHT_PARALLEL;
+    l.position = vec(-3, 5, -4);
+    l.point_at = vec(0, 0, 0);
+    luz_scene_add_light(s, &l, NULL);
+    luz_scene_commit(s);
+    return s;
+}
+
+int main(void)
+{
+    enum { W = 160, H = 120 };
+    char msg[512];
+    if (!lz_preview_have_window()) {
+        printf("skipped: luz built without GLFW (Debian package libglfw3-dev)\n0 passed, 0 failed\n");
+        return 0;
+    }
+    luz_scene *sc = make_scene();
+    const lz_scene *s = lz_api_scene(sc);
+    unsigned char *shown = calloc(W * H * 3, 1), *glwin = calloc(W * H * 3, 1);
+    lz_window_opts o;
+    lz_window_opts_init(&o);
+    o.width = W;
+    o.height = H;
+    o.threads = 2;
+    o.title = "luz window test";
+    o.exit_when_done = 1;
+    o.capture = shown;
+    o.capture_gl = glwin;
+    luz_status st = lz_preview_window(s, &o, msg, sizeof msg);
+    if (st == LUZ_ERR_UNSUPPORTED) {
+        printf("skipped: %s\n0 passed, 0 failed\n", msg);
+        return 0;
+    }
+    result("window_opens_and_finishes", st == LUZ_OK, st == LUZ_OK ? "" : msg);
+
+    /* The shown image against luz_render's, as the PNG writer encodes it. */
+    luz_render_options ro;
+    luz_render_options_init(&ro);
+    ro.width = W;
+    ro.height = H;
+    /* One thread: lz_render with threads > 1 and no progress callback spins (trace/render.c, reported). */
+    ro.threads = 1;
+    luz_image *img = luz_image_create(W, H);
+    luz_render(sc, &ro, img);
+    const float *rt = luz_image_pixels(img);
+    int diff = 0;
+    for (int i = 0; i < W * H * 3; i++)
+        diff += shown[i] != lz_encode_channel(rt[i], 8, 0);
+    snprintf(msg, sizeof msg, "%d of %d channel values differ from luz_render", diff, W * H * 3);
+    result("window_shows_the_ray_traced_image", diff == 0, diff ? msg : "");
+
+    /* The GL preview in the window (GLX) against OSMesa's. */
+    if (lz_preview_have_osmesa()) {
+        float *off = malloc(sizeof(float) * W * H * 3);
+        char err[256];
+        lz_preview_osmesa(s, W, H, off, err, sizeof err);
+        int bad = 0, maxd = 0;
+        for (int i = 0; i < W * H; i++) {
+            int d = 0;
+            for (int k = 0; k < 3; k++) {
+                int q = (int)lz_encode_channel(off[3 * i + k], 8, 1);
+                int e = abs(q - (int)glwin[3 * i + k]);
+                d = e > d ? e : d;
+            }
+            bad += d > 2;
+            maxd = d > maxd ? d : maxd;
+        }
+        snprintf(msg, sizeof msg, "%d of %d pixels differ by more than 2/255 (max %d)", bad,
+                 W * H, maxd);
+        result("window_gl_preview_matches_osmesa", bad <= W * H / 200, msg);
+        free(off);
+    }
+    luz_image_destroy(img);
+    free(shown);
+    free(glwin);
+    luz_scene_destroy(sc);
+    printf("%d passed, %d failed\n", passed, failed);
+    return failed != 0;
+}
