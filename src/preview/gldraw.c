@@ -25,8 +25,13 @@
  *     exactly (POV-Ray's specular is (N.H)^(1/roughness)); `phong` (R.L)^n is
  *     approximated by (N.H)^(4n); GL caps the exponent at 128.  brilliance
  *     and the metallic Fresnel term are not modelled (metallic tints the
- *     highlight by the pigment).  Checker pigments are evaluated per
- *     triangle at its centroid.
+ *     highlight by the pigment).  Checker pigments are a 2x2x2 3D texture
+ *     (GL 1.2) indexed by the pattern-space point, so each fragment gets
+ *     POV-Ray's checker colour exactly; it modulates a white material's lit
+ *     colour (exact unless that exceeds 1 and GL clamps first), and the
+ *     highlight is added after texturing (GL_SEPARATE_SPECULAR_COLOR), so
+ *     it stays untinted as in POV-Ray.  Without GL 1.2 each triangle takes
+ *     the colour at its centroid.
  *   - Lights (section 5): point (w=1), parallel (w=0, towards the light),
  *     spotlight with GL_SPOT_CUTOFF = falloff and an exponent of tightness
  *     plus a fit of the radius-falloff smoothstep (cos^e = 1/2 half way);
@@ -69,6 +74,8 @@ int lz_gl_load(lz_gl *gl, lz_gl_proc (*getproc)(const char *name), char *err, si
     }
     LZ_GL_FUNCS(LZ_GL_LOAD)
 #undef LZ_GL_LOAD
+    gl->TexImage3D = (void(APIENTRY *)(GLenum, GLint, GLint, GLsizei, GLsizei, GLsizei, GLint,
+                                       GLenum, GLenum, const GLvoid *))getproc("glTexImage3D");
     return 1;
 }
 
@@ -158,8 +165,10 @@ typedef struct drawer {
     const lz_pigment *pig;
     double att;     /* 1 - f - t of the current colour (section 2.1) */
     int checker;
+    int tex3d;      /* the checker is the bound 3D texture */
     int last_idx;   /* checker colour last given to GL */
     const lz_finish *fin;
+    GLuint tex_name; /* the 3D texture of checker pigments */
 } drawer;
 
 static void set_colour_material(drawer *d, const lz_colour *c)
@@ -223,8 +232,41 @@ static void begin_object(drawer *d, const lz_object *o)
     d->fin = &o->texture->finish;
     d->checker = d->pig->kind == LZ_PIGMENT_CHECKER;
     d->last_idx = -1;
+    d->tex3d = 0;
     set_colour_material(d, &d->pig->colour[0]);
     set_specular(d, &d->pig->colour[0]);
+    if (d->checker && d->gl->TexImage3D) {
+        /* Texel (i,j,k) = colour[(i+j+k) & 1] times its opacity; the material is white. */
+        GLfloat tex[2 * 2 * 2 * 3];
+        for (int k = 0; k < 8; k++) {
+            const lz_colour *c = &d->pig->colour[((k & 1) + ((k >> 1) & 1) + (k >> 2)) & 1];
+            double att = 1 - c->f - c->t;
+            tex[3 * k] = (GLfloat)(c->r * att);
+            tex[3 * k + 1] = (GLfloat)(c->g * att);
+            tex[3 * k + 2] = (GLfloat)(c->b * att);
+        }
+        lz_colour white = {1, 1, 1, 0, 0};
+        set_colour_material(d, &white);
+        const lz_gl *gl = d->gl;
+        gl->BindTexture(GL_TEXTURE_3D, d->tex_name);
+        gl->TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+        gl->TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+        gl->TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+        gl->TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+        gl->TexParameteri(GL_TEXTURE_3D, GL_TEXTURE_WRAP_R, GL_REPEAT);
+        gl->PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        gl->TexImage3D(GL_TEXTURE_3D, 0, GL_RGB16, 2, 2, 2, 0, GL_RGB, GL_FLOAT, tex);
+        gl->TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+        gl->Enable(GL_TEXTURE_3D);
+        d->tex3d = 1;
+    }
+}
+
+static void end_object(drawer *d)
+{
+    if (d->tex3d)
+        d->gl->Disable(GL_TEXTURE_3D);
+    d->tex3d = 0;
 }
 
 /* POV-Ray's checker: the parity of the cell of the pattern-space point. */
@@ -246,7 +288,7 @@ static void tri_world(drawer *d, const lz_vec3 p[3], const lz_vec3 n[3])
     if (v3_dot(fn, ns) < 0)
         fn = v3_neg(fn);
     double side = v3_dot(fn, v3_sub(d->eye, p[0])) < 0 ? -1.0 : 1.0;
-    if (d->checker) {
+    if (d->checker && !d->tex3d) {
         lz_vec3 c = v3_scale(v3_add(p[0], v3_add(p[1], p[2])), 1.0 / 3.0);
         int idx = checker_index(d->pig, c);
         if (idx != d->last_idx) {
@@ -255,6 +297,10 @@ static void tri_world(drawer *d, const lz_vec3 p[3], const lz_vec3 n[3])
         }
     }
     for (int i = 0; i < 3; i++) {
+        if (d->tex3d) { /* texel size 1 in pattern space, the texture repeats every 2 */
+            lz_vec3 q = lz_xform_inv_point(&d->pig->pattern, p[i]);
+            d->gl->TexCoord3d(q.x / 2, q.y / 2, q.z / 2);
+        }
         d->gl->Normal3d(side * n[i].x, side * n[i].y, side * n[i].z);
         d->gl->Vertex3d(p[i].x, p[i].y, p[i].z);
     }
@@ -469,6 +515,7 @@ static void draw_object(drawer *d, const lz_object *o, double scale)
         gl->Begin(GL_TRIANGLES);
         draw_mesh(d, o->u.mesh.mesh, 0);
         gl->End();
+        end_object(d);
         return;
     }
     gl->ShadeModel(flat ? GL_FLAT : GL_SMOOTH);
@@ -504,6 +551,7 @@ static void draw_object(drawer *d, const lz_object *o, double scale)
         break;
     }
     gl->End();
+    end_object(d);
 }
 
 /* Spotlight exponent: tightness plus cos^e = 1/2 half way between radius and falloff. */
@@ -648,6 +696,10 @@ int lz_gl_draw_scene(const lz_gl *gl, const lz_scene *s, const lz_camera *cam, i
     gl->LightModelfv(GL_LIGHT_MODEL_AMBIENT, amb);
     gl->LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);
     gl->LightModeli(GL_LIGHT_MODEL_TWO_SIDE, 0);
+    /* Highlights added after texturing: untinted by checker colours (section 2.1 step 5). */
+    gl->LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
+    if (gl->TexImage3D)
+        gl->GenTextures(1, &d.tex_name);
     /* Lights are given in world space: GL transforms them by the modelview now set. */
     for (int i = 0; i < 8; i++) {
         if ((size_t)i < s->nlights)
@@ -665,6 +717,8 @@ int lz_gl_draw_scene(const lz_gl *gl, const lz_scene *s, const lz_camera *cam, i
             continue;
         draw_object(&d, o, scale);
     }
+    if (d.tex_name)
+        gl->DeleteTextures(1, &d.tex_name);
     gl->Disable(GL_LIGHTING);
     gl->Disable(GL_DEPTH_TEST);
     gl->Finish();

@@ -61,12 +61,16 @@
     X(void, TexSubImage2D, (GLenum, GLint, GLint, GLint, GLsizei, GLsizei, GLenum,      \
                             GLenum, const GLvoid *))                                   \
     X(void, TexParameteri, (GLenum, GLenum, GLint))                                    \
-    X(void, TexEnvi, (GLenum, GLenum, GLint))
+    X(void, TexEnvi, (GLenum, GLenum, GLint))                                          \
+    X(void, TexCoord3d, (GLdouble, GLdouble, GLdouble))
 
 typedef struct lz_gl {
 #define LZ_GL_FIELD(ret, name, args) ret(APIENTRY *name) args;
     LZ_GL_FUNCS(LZ_GL_FIELD)
 #undef LZ_GL_FIELD
+    /* GL 1.2, optional: checker pigments as a 2x2x2 3D texture (else per-triangle colours). */
+    void(APIENTRY *TexImage3D)(GLenum, GLint, GLint, GLsizei, GLsizei, GLsizei, GLint, GLenum,
+                               GLenum, const GLvoid *);
 } lz_gl;
 
 typedef void (*lz_gl_proc)(void);

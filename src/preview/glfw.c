@@ -510,20 +510,10 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *opts, char
     }
     t->dirty = 1;
     tracer_start(t, u->scene, &u->cam);
-    double last_watch = glfwGetTime();
+    double last_watch = glfwGetTime() - 1; /* first poll at once */
     int shown_complete = 0;
     while (!glfwWindowShouldClose(u->win) && !u->quit) {
         glfwWaitEventsTimeout(0.05);
-        if (u->want_render && !u->dragging) {
-            u->want_render = 0;
-            u->msg[0] = 0;
-            shown_complete = 0;
-            tracer_start(t, u->scene, &u->cam);
-        }
-        if (u->want_save) {
-            u->want_save = 0;
-            save(u);
-        }
         if (o->watch && glfwGetTime() - last_watch > 0.25) {
             last_watch = glfwGetTime();
             const lz_scene *ns = u->scene;
@@ -536,11 +526,20 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *opts, char
                 if (!o->has_look_at)
                     u->centre = v3_add(ns->camera.location, ns->camera.direction);
                 u->dragging = 0;
-                u->want_render = 1;
-                snprintf(u->msg, sizeof u->msg, "reloaded");
+                u->want_render = 2; /* 2: say "reloaded" */
             } else if (r < 0) {
                 snprintf(u->msg, sizeof u->msg, "%s", wm[0] ? wm : "the scene has errors");
             }
+        }
+        if (u->want_render && !u->dragging) {
+            snprintf(u->msg, sizeof u->msg, "%s", u->want_render == 2 ? "reloaded" : "");
+            u->want_render = 0;
+            shown_complete = 0;
+            tracer_start(t, u->scene, &u->cam);
+        }
+        if (u->want_save) {
+            u->want_save = 0;
+            save(u);
         }
         int fw, fh;
         glfwGetFramebufferSize(u->win, &fw, &fh);

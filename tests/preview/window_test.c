@@ -72,6 +72,41 @@ static luz_scene *make_scene(void)
     return s;
 }
 
+/* --watch: the first poll reports a changed scene (another background), later ones nothing. */
+static luz_scene *scene2;
+static int watch_calls;
+static int watch(void *user, const lz_scene **scene, char *msg, size_t msgsize)
+{
+    (void)user, (void)msg, (void)msgsize;
+    if (watch_calls++ == 0) {
+        *scene = lz_api_scene(scene2);
+        return 1;
+    }
+    return 0;
+}
+
+static int compare_shown(const unsigned char *shown, luz_scene *sc, int w, int h, char *msg,
+                         size_t msgsize)
+{
+    luz_render_options ro;
+    luz_render_options_init(&ro);
+    ro.width = w;
+    ro.height = h;
+    /* One thread: lz_render with threads > 1 and no progress callback spins (trace/render.c, reported). */
+    ro.threads = 1;
+    luz_image *img = luz_image_create(w, h);
+    luz_render(sc, &ro, img);
+    const float *rt = luz_image_pixels(img);
+    int diff = 0, distinct = 0;
+    for (int i = 0; i < w * h * 3; i++) {
+        diff += shown[i] != lz_encode_channel(rt[i], 8, 0);
+        distinct += i >= 3 && shown[i] != shown[i - 3];
+    }
+    snprintf(msg, msgsize, "%d of %d channel values differ from luz_render", diff, w * h * 3);
+    luz_image_destroy(img);
+    return diff == 0 && distinct > 100; /* and the image is not blank */
+}
+
 int main(void)
 {
     enum { W = 160, H = 120 };
@@ -100,20 +135,8 @@ int main(void)
     result("window_opens_and_finishes", st == LUZ_OK, st == LUZ_OK ? "" : msg);
 
     /* The shown image against luz_render's, as the PNG writer encodes it. */
-    luz_render_options ro;
-    luz_render_options_init(&ro);
-    ro.width = W;
-    ro.height = H;
-    /* One thread: lz_render with threads > 1 and no progress callback spins (trace/render.c, reported). */
-    ro.threads = 1;
-    luz_image *img = luz_image_create(W, H);
-    luz_render(sc, &ro, img);
-    const float *rt = luz_image_pixels(img);
-    int diff = 0;
-    for (int i = 0; i < W * H * 3; i++)
-        diff += shown[i] != lz_encode_channel(rt[i], 8, 0);
-    snprintf(msg, sizeof msg, "%d of %d channel values differ from luz_render", diff, W * H * 3);
-    result("window_shows_the_ray_traced_image", diff == 0, diff ? msg : "");
+    int ok = compare_shown(shown, sc, W, H, msg, sizeof msg);
+    result("window_shows_the_ray_traced_image", ok, ok ? "" : msg);
 
     /* The GL preview in the window (GLX) against OSMesa's. */
     if (lz_preview_have_osmesa()) {
@@ -136,7 +159,32 @@ int main(void)
         result("window_gl_preview_matches_osmesa", bad <= W * H / 200, msg);
         free(off);
     }
-    luz_image_destroy(img);
+    /* --watch: the window re-renders the changed scene and ends showing it. */
+    scene2 = luz_scene_create();
+    {
+        luz_globals_desc g;
+        luz_globals_desc_init(&g);
+        g.background = (luz_color){0.5, 0.4, 0.1};
+        luz_scene_set_globals(scene2, &g);
+        luz_material_desc m;
+        luz_material_desc_init(&m);
+        m.color = (luz_color){0.2, 0.8, 0.3};
+        int mat;
+        luz_scene_add_material(scene2, &m, &mat);
+        luz_scene_add_sphere(scene2, vec(0.5, 0.2, 4), 1, mat, NULL);
+        luz_light_desc l;
+        luz_light_desc_init(&l);
+        l.position = vec(3, 4, -2);
+        luz_scene_add_light(scene2, &l, NULL);
+        luz_scene_commit(scene2);
+    }
+    memset(shown, 0, W * H * 3);
+    o.capture_gl = NULL;
+    o.watch = watch;
+    st = lz_preview_window(s, &o, msg, sizeof msg);
+    ok = st == LUZ_OK && watch_calls >= 1 && compare_shown(shown, scene2, W, H, msg, sizeof msg);
+    result("window_watch_rerenders_the_new_scene", ok, ok ? "" : msg);
+    luz_scene_destroy(scene2);
     free(shown);
     free(glwin);
     luz_scene_destroy(sc);

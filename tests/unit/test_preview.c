@@ -373,6 +373,51 @@ TEST(preview_spot_fade_light)
 }
 
 /*
+ * A checker floor (y = -1, light straight above: N.L = 1, so each square is
+ * colour*(0.1 + 0.6)) seen at an angle: every pixel whose ray hits the
+ * floor away from a square's border (0.02) has POV-Ray's checker colour of
+ * the hit point, floor(x) + floor(y) + floor(z) odd or even.
+ */
+TEST(preview_checker_plane)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    luz_scene *s = luz_scene_create();
+    luz_material_desc m;
+    luz_material_desc_init(&m);
+    m.checker = 1;
+    m.color = (luz_color){0.9, 0.8, 0.7};
+    m.color2 = (luz_color){0.1, 0.2, 0.3};
+    int mat;
+    luz_scene_add_material(s, &m, &mat);
+    luz_scene_add_plane(s, vec(0, 1, 0), -1, mat, NULL);
+    parallel_light(s, vec(0, 1, 0), 1);
+    float *px = preview(s, 133, 100);
+    CHECK(px != NULL);
+    if (px) {
+        int checked = 0, bad = 0;
+        for (int j = 51; j < 100; j++)
+            for (int i = 0; i < 133; i++) {
+                lz_vec3 d = v3((i + 0.5) / 133 - 0.5, 0.5 - (j + 0.5) / 100, 1);
+                d.x *= 1.33;
+                double t = -1 / d.y;
+                lz_vec3 p = v3_scale(d, t);
+                double fx = p.x - floor(p.x), fz = p.z - floor(p.z);
+                if (fx < 0.02 || fx > 0.98 || fz < 0.02 || fz > 0.98 || t > 30)
+                    continue;
+                int odd = (int)(((long)floor(p.x) + (long)floor(p.y) + (long)floor(p.z)) & 1);
+                double want = odd ? 0.1 * 0.7 : 0.9 * 0.7;
+                checked++;
+                bad += fabs(pix(px, 133, i, j)[0] - want) > 1e-3;
+            }
+        CHECK(checked > 1000);
+        CHECK_EQ(bad, 0);
+    }
+    free(px);
+    luz_scene_destroy(s);
+}
+
+/*
  * The judge: a flat-shaded convex mesh (a 16x8 UV sphere without normals)
  * under a parallel light, rendered by luz's tracer (no occluder: the mesh
  * is convex, so no face towards the light is shadowed; no reflection) and by
@@ -381,11 +426,21 @@ TEST(preview_spot_fade_light)
  * rounding except where the two disagree on which face a pixel centre
  * belongs to (a centre within rounding of an edge).  Threshold: 1e-4 per
  * channel; at most 0.5% of the covered pixels may differ.
+ * Measured (Mesa llvmpipe, 160x120): 4 of 3176 covered pixels differ, all on
+ * the mesh's silhouette at its widest vertices; their centres lie 0.00023
+ * pixel outside the exact outline (checked by an exact ray-triangle test),
+ * below GL's subpixel snapping (llvmpipe: 1/256 pixel), so GL covers them
+ * and the tracer rightly does not.  With the checker floor: 11 of 11188,
+ * those 4 plus 7 floor pixels on a square's border, where GL's perspective
+ * interpolation of the texture coordinate (float) and the tracer's hit point
+ * (double) fall on either side of the integer.  Everything else agrees to
+ * float rounding.  Smooth meshes are not compared here: luz interpolates
+ * the normal per pixel (Phong), GL the colour per vertex (Gouraud); the
+ * chapter's `gouraud` tonalization (a later issue) is the strict partner
+ * for GL_SMOOTH.
  */
-TEST(preview_matches_tracer_flat_mesh)
+static void judge(int with_floor)
 {
-    if (!lz_preview_have_osmesa())
-        return;
     enum { NU = 16, NV = 8, W = 160, H = 120 };
     float v[3 * (NU * (NV + 1))];
     uint32_t t[6 * NU * NV];
@@ -424,7 +479,26 @@ TEST(preview_matches_tracer_flat_mesh)
     cd.right = vec(4.0 / 3, 0, 0);
     luz_scene_set_camera(s, &cd);
     CHECK_EQ(luz_scene_add_mesh(s, v, (size_t)nv, t, (size_t)nt, NULL, mat, NULL), LUZ_OK);
-    parallel_light(s, vec(-1, 1.2, -0.8), 1);
+    if (with_floor) {
+        luz_material_desc m;
+        luz_material_desc_init(&m);
+        m.checker = 1;
+        m.color = (luz_color){0.8, 0.8, 0.8};
+        m.color2 = (luz_color){0.2, 0.3, 0.2};
+        int fm;
+        luz_scene_add_material(s, &m, &fm);
+        luz_scene_add_plane(s, vec(0, 1, 0), -1.27, fm, NULL);
+        /* shadowless: no shadow of the mesh on the floor (and no highlights, section 5) */
+        luz_light_desc l;
+        luz_light_desc_init(&l);
+        l.kind = LUZ_LIGHT_PARALLEL;
+        l.position = vec(-100, 120, -80);
+        l.point_at = vec(0, 0, 0);
+        l.shadowless = 1;
+        luz_scene_add_light(s, &l, NULL);
+    } else {
+        parallel_light(s, vec(-1, 1.2, -0.8), 1);
+    }
     float *gl = preview(s, W, H);
     CHECK(gl != NULL);
     if (!gl) {
@@ -452,16 +526,34 @@ TEST(preview_matches_tracer_flat_mesh)
             for (int k = 0; k < 3; k++)
                 d = fmax(d, fabs((double)gl[3 * i + k] - rt[3 * i + k]));
             covered += fabs(rt[3 * i + 2] - 0.3) > 1e-6;
-            if (d > 1e-4)
+            if (d > 1e-4) {
                 differ++;
+                if (getenv("LZ_PREVIEW_VERBOSE"))
+                    fprintf(stderr, "    differ at (%d,%d): gl %.4f %.4f %.4f rt %.4f %.4f %.4f\n",
+                            i % W, i / W, gl[3 * i], gl[3 * i + 1], gl[3 * i + 2], rt[3 * i],
+                            rt[3 * i + 1], rt[3 * i + 2]);
+            }
             maxd = fmax(maxd, d);
         }
-        fprintf(stderr, "    measured: %d of %d covered pixels differ by more than 1e-4 (max %.3g)\n",
-                differ, covered, maxd);
+        fprintf(stderr, "    measured%s: %d of %d covered pixels differ by more than 1e-4 (max %.3g)\n",
+                with_floor ? " (with floor)" : "", differ, covered, maxd);
         CHECK(covered > 1000);
         CHECK(differ <= covered / 200);
     }
     luz_image_destroy(img);
     free(gl);
     luz_scene_destroy(s);
+}
+
+TEST(preview_matches_tracer_flat_mesh)
+{
+    if (lz_preview_have_osmesa())
+        judge(0);
+}
+
+/* The same over a checker floor under a shadowless light (no shadows, no highlights). */
+TEST(preview_matches_tracer_mesh_on_checker_floor)
+{
+    if (lz_preview_have_osmesa())
+        judge(1);
 }
