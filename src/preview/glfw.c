@@ -253,27 +253,14 @@ static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
         u->want_save = 1;
 }
 
-/* Rotates v by angle a (radians) about the unit axis k (Rodrigues). */
-static lz_vec3 rotate(lz_vec3 v, lz_vec3 k, double a)
-{
-    double c = cos(a), s = sin(a);
-    return v3_add(v3_add(v3_scale(v, c), v3_scale(v3_cross(k, v), s)),
-                  v3_scale(k, v3_dot(k, v) * (1 - c)));
-}
-
-/* The drag camera: the start camera yawed about its up and pitched about its right, around the centre. */
+/*
+ * The drag camera: the start camera pitched and yawed around the centre
+ * (orbit.c), 0.01 radian a pixel, turntable style: dragging right carries
+ * the camera left, so the scene turns with the mouse; dragging down lifts it.
+ */
 static void orbit(ui *u, double dx, double dy)
 {
-    const lz_camera *c0 = &u->drag_cam;
-    lz_vec3 up = v3_norm(c0->up), right = v3_norm(c0->right);
-    double yaw = -dx * 0.01, pitch = -dy * 0.01;
-    lz_camera c = *c0;
-    lz_vec3 rel = v3_sub(c0->location, u->centre);
-    lz_vec3 *vs[4] = {&rel, &c.direction, &c.right, &c.up};
-    for (int i = 0; i < 4; i++)
-        *vs[i] = rotate(rotate(*vs[i], right, pitch), up, yaw);
-    c.location = v3_add(u->centre, rel);
-    u->cam = c;
+    u->cam = lz_preview_orbit(&u->drag_cam, u->centre, dx * 0.01, dy * 0.01);
 }
 
 static void on_button(GLFWwindow *w, int button, int action, int mods)

@@ -92,6 +92,13 @@ typedef struct lz_window_opts {
 void lz_window_opts_init(lz_window_opts *o);
 
 /*
+ * The orbit of a mouse drag: c0 turned rigidly around centre, pitch radians
+ * about its right vector, then yaw radians about its up vector.  Lengths
+ * and handedness of the camera vectors are kept.
+ */
+lz_camera lz_preview_orbit(const lz_camera *c0, lz_vec3 centre, double yaw, double pitch);
+
+/*
  * Opens a window on scene s and runs until it is closed (Q, Esc, the close
  * button, or exit_when_done).  Returns LUZ_OK, LUZ_ERR_UNSUPPORTED (no GLFW
  * in this build, or no display: the message says which) or LUZ_ERR_NOMEM.

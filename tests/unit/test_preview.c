@@ -557,3 +557,34 @@ TEST(preview_matches_tracer_mesh_on_checker_floor)
     if (lz_preview_have_osmesa())
         judge(1);
 }
+
+/*
+ * The drag orbit: yaw +90 degrees about up (+y, right-hand rule) takes a
+ * camera at (0,0,-5) looking at the origin to (-5,0,0), its direction
+ * (0,0,2) to (2,0,0) and its right (4/3,0,0) to (0,0,-4/3): the centre stays
+ * straight ahead and every length is kept.
+ */
+TEST(preview_orbit_keeps_the_centre_ahead)
+{
+    lz_camera c;
+    c.location = v3(0, 0, -5);
+    c.direction = v3(0, 0, 2);
+    c.right = v3(4.0 / 3, 0, 0);
+    c.up = v3(0, 1, 0);
+    lz_vec3 centre = v3(0, 0, 0);
+    lz_camera o = lz_preview_orbit(&c, centre, 3.14159265358979 / 2, 0);
+    CHECK_NEAR(o.location.x, -5, 1e-12);
+    CHECK_NEAR(o.location.z, 0, 1e-12);
+    CHECK_NEAR(o.direction.x, 2, 1e-12);
+    CHECK_NEAR(v3_len(o.right), 4.0 / 3, 1e-12);
+    CHECK_NEAR(o.right.z, -4.0 / 3, 1e-12);
+    /* pitch and yaw together: distance kept, centre on the view axis, frame orthogonal */
+    o = lz_preview_orbit(&c, centre, 0.7, -0.4);
+    CHECK_NEAR(v3_len(v3_sub(o.location, centre)), 5, 1e-12);
+    lz_vec3 ahead = v3_sub(centre, o.location);
+    CHECK_NEAR(v3_len(v3_cross(ahead, o.direction)), 0, 1e-12);
+    CHECK(v3_dot(ahead, o.direction) > 0);
+    CHECK_NEAR(v3_dot(o.right, o.up), 0, 1e-12);
+    CHECK_NEAR(v3_dot(o.up, o.direction), 0, 1e-12);
+    CHECK_NEAR(v3_len(o.up), 1, 1e-12);
+}
