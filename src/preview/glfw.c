@@ -263,6 +263,21 @@ static void orbit(ui *u, double dx, double dy)
     u->cam = lz_preview_orbit(&u->drag_cam, u->centre, dx * 0.01, dy * 0.01);
 }
 
+static void drag_begin(ui *u, double x, double y)
+{
+    tracer_stop(&u->tr); /* free the cores for the preview */
+    u->dragging = 1;
+    u->drag_cam = u->cam;
+    u->drag_x = x;
+    u->drag_y = y;
+}
+
+static void drag_end(ui *u)
+{
+    u->dragging = 0;
+    u->want_render = 1;
+}
+
 static void on_button(GLFWwindow *w, int button, int action, int mods)
 {
     ui *u = glfwGetWindowUserPointer(w);
@@ -270,13 +285,11 @@ static void on_button(GLFWwindow *w, int button, int action, int mods)
     if (button != GLFW_MOUSE_BUTTON_LEFT)
         return;
     if (action == GLFW_PRESS) {
-        tracer_stop(&u->tr); /* free the cores for the preview */
-        u->dragging = 1;
-        u->drag_cam = u->cam;
-        glfwGetCursorPos(w, &u->drag_x, &u->drag_y);
+        double x, y;
+        glfwGetCursorPos(w, &x, &y);
+        drag_begin(u, x, y);
     } else if (action == GLFW_RELEASE && u->dragging) {
-        u->dragging = 0;
-        u->want_render = 1;
+        drag_end(u);
     }
 }
 
@@ -488,7 +501,10 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *opts, char
     u->gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     u->gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, t->w, t->h, 0, GL_RGB, GL_UNSIGNED_BYTE, NULL);
 
-    if (o->capture_gl) { /* the GL preview as drawn in this window, for tests */
+    if (o->test_drag) { /* a scripted drag: press, move, then release after one preview frame */
+        drag_begin(u, 0, 0);
+        orbit(u, o->test_drag_dx, o->test_drag_dy);
+    } else if (o->capture_gl) { /* the GL preview as drawn in this window, for tests */
         int fw, fh;
         glfwGetFramebufferSize(u->win, &fw, &fh);
         lz_gl_draw_scene(&u->gl, s, &u->cam, fw, fh, NULL, 0);
@@ -496,7 +512,8 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *opts, char
             read_frame(u, o->capture_gl, t->w, t->h);
     }
     t->dirty = 1;
-    tracer_start(t, u->scene, &u->cam);
+    if (!u->dragging)
+        tracer_start(t, u->scene, &u->cam);
     double last_watch = glfwGetTime() - 1; /* first poll at once */
     int shown_complete = 0;
     while (!glfwWindowShouldClose(u->win) && !u->quit) {
@@ -532,6 +549,11 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *opts, char
         glfwGetFramebufferSize(u->win, &fw, &fh);
         if (u->dragging) {
             lz_gl_draw_scene(&u->gl, u->scene, &u->cam, fw, fh, NULL, 0);
+            if (o->test_drag) {
+                if (o->capture_gl && fw == t->w && fh == t->h)
+                    read_frame(u, o->capture_gl, t->w, t->h);
+                drag_end(u);
+            }
         } else {
             pthread_mutex_lock(&t->mu);
             int complete = t->complete && !t->dirty;

@@ -20,6 +20,7 @@
 #include "image/image.h"
 #include "luz.h"
 #include "preview/preview.h"
+#include "trace/trace.h"
 
 static int passed, failed;
 
@@ -185,6 +186,57 @@ int main(void)
     ok = st == LUZ_OK && watch_calls >= 1 && compare_shown(shown, scene2, W, H, msg, sizeof msg);
     result("window_watch_rerenders_the_new_scene", ok, ok ? "" : msg);
     luz_scene_destroy(scene2);
+
+    /*
+     * A drag of (40, -25) pixels: the frame drawn while dragging is the GL
+     * preview of the orbited camera (lz_preview_orbit: 0.01 radian a pixel
+     * around look_at), and the image ray traced on release is that camera's.
+     */
+    memset(shown, 0, W * H * 3);
+    memset(glwin, 0, W * H * 3);
+    lz_window_opts_init(&o);
+    o.width = W;
+    o.height = H;
+    o.threads = 2;
+    o.exit_when_done = 1;
+    o.capture = shown;
+    o.capture_gl = glwin;
+    o.has_look_at = 1;
+    o.look_at = v3(0, 0, 0);
+    o.test_drag = 1;
+    o.test_drag_dx = 40;
+    o.test_drag_dy = -25;
+    st = lz_preview_window(s, &o, msg, sizeof msg);
+    lz_camera cam = lz_preview_orbit(&s->camera, o.look_at, 0.4, -0.25);
+    if (lz_preview_have_osmesa()) {
+        float *off = malloc(sizeof(float) * W * H * 3);
+        char err[256];
+        lz_preview_osmesa_camera(s, &cam, W, H, off, err, sizeof err);
+        int bad = 0;
+        for (int i = 0; i < W * H * 3; i++)
+            bad += abs((int)lz_encode_channel(off[i], 8, 1) - (int)glwin[i]) > 2;
+        snprintf(msg, sizeof msg, "%d channel values differ by more than 2/255", bad);
+        result("window_drag_draws_the_gl_preview_of_the_orbit", st == LUZ_OK && bad <= W * H / 100,
+               msg);
+        free(off);
+    }
+    {
+        lz_scene copy = *s; /* shallow, read-only: the orbited camera */
+        copy.camera = cam;
+        float *rt = malloc(sizeof(float) * W * H * 3);
+        lz_render_params p;
+        memset(&p, 0, sizeof p);
+        p.width = W;
+        p.height = H;
+        p.threads = 1;
+        lz_render(&copy, &p, rt);
+        int diff = 0;
+        for (int i = 0; i < W * H * 3; i++)
+            diff += shown[i] != lz_encode_channel(rt[i], 8, 0);
+        snprintf(msg, sizeof msg, "%d of %d channel values differ from lz_render", diff, W * H * 3);
+        result("window_release_ray_traces_the_orbit", st == LUZ_OK && diff == 0, diff ? msg : "");
+        free(rt);
+    }
     free(shown);
     free(glwin);
     luz_scene_destroy(sc);
