@@ -108,4 +108,35 @@ lz_camera lz_preview_orbit(const lz_camera *c0, lz_vec3 centre, double yaw, doub
 luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *o, char *err,
                              size_t errsize);
 
+/*
+ * --watch for a scene file (support.c): lz_scene_watch_poll is an
+ * lz_watch_fn taking an lz_scene_watch as user.  It re-parses and commits
+ * the file when its modification time changes (files it includes are not
+ * watched) and owns the scenes it loads; free them with lz_scene_watch_free
+ * after lz_preview_window returns.  report (optional) sees every loaded
+ * scene, e.g. to print its diagnostics.
+ */
+typedef struct lz_scene_watch {
+    const char *path;
+    const luz_parse_options *popt;
+    long long sec;
+    long nsec;
+    luz_scene *cur, *old;
+    void (*report)(void *user, const luz_scene *scene);
+    void *report_user;
+} lz_scene_watch;
+
+void lz_scene_watch_init(lz_scene_watch *w, const char *path, const luz_parse_options *popt);
+int lz_scene_watch_poll(void *user, const lz_scene **scene, char *msg, size_t msgsize);
+void lz_scene_watch_free(lz_scene_watch *w);
+
+/* The S key (support.c): lz_save_file is an lz_save_fn taking an lz_save_target as user. */
+typedef struct lz_save_target {
+    const char *path; /* format from the extension, as luz_image_write */
+    int bits;         /* 8 or 16 (0 for .pfm) */
+    int linear;       /* 1: linear values (File_Gamma=1.0) */
+} lz_save_target;
+
+int lz_save_file(void *user, const float *rgb, int w, int h, char *msg, size_t msgsize);
+
 #endif

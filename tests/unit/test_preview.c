@@ -8,11 +8,15 @@
  * needs no display.  In a build without OSMesa only the "unsupported"
  * answer is checked.
  */
+#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "harness/test.h"
+#include "image/image.h"
 #include "luz.h"
 #include "preview/preview.h"
 #include "trace/trace.h"
@@ -587,4 +591,81 @@ TEST(preview_orbit_keeps_the_centre_ahead)
     CHECK_NEAR(v3_dot(o.right, o.up), 0, 1e-12);
     CHECK_NEAR(v3_dot(o.up, o.direction), 0, 1e-12);
     CHECK_NEAR(v3_len(o.up), 1, 1e-12);
+}
+
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    if (f) {
+        fputs(text, f);
+        fclose(f);
+    }
+}
+
+/* Sets the file's modification time to t seconds (so changes are seen whatever the clock). */
+static void set_mtime(const char *path, long t)
+{
+    struct timespec ts[2];
+    ts[0].tv_sec = ts[1].tv_sec = t;
+    ts[0].tv_nsec = ts[1].tv_nsec = 0;
+    utimensat(AT_FDCWD, path, ts, 0);
+}
+
+/* --watch: unchanged file -> 0; changed -> 1 and the new scene; broken -> -1 and the error. */
+TEST(preview_watch_reloads_changed_scene)
+{
+    char path[64];
+    snprintf(path, sizeof path, "/tmp/luz-watch-%d.pov", (int)getpid());
+    write_text(path, "#version 3.7;\nbackground { rgb <0.1, 0.2, 0.3> }\n");
+    set_mtime(path, 1000);
+    lz_scene_watch w;
+    lz_scene_watch_init(&w, path, NULL);
+    const lz_scene *s = NULL;
+    char msg[256] = "";
+    CHECK_EQ(lz_scene_watch_poll(&w, &s, msg, sizeof msg), 0);
+    CHECK(s == NULL);
+    write_text(path, "#version 3.7;\nbackground { rgb <0.5, 0.25, 1> }\n");
+    set_mtime(path, 2000);
+    CHECK_EQ(lz_scene_watch_poll(&w, &s, msg, sizeof msg), 1);
+    CHECK(s != NULL);
+    if (s) {
+        CHECK(s->committed);
+        CHECK_NEAR(s->globals.background.r, 0.5, 1e-7);
+        CHECK_NEAR(s->globals.background.b, 1, 1e-7);
+    }
+    CHECK_EQ(lz_scene_watch_poll(&w, &s, msg, sizeof msg), 0);
+    write_text(path, "#version 3.7;\nbackground { rgb <0.5, 0.25, 1> \n");
+    set_mtime(path, 3000);
+    const lz_scene *before = s;
+    CHECK_EQ(lz_scene_watch_poll(&w, &s, msg, sizeof msg), -1);
+    CHECK(s == before);
+    CHECK_CONTAINS(msg, "error");
+    lz_scene_watch_free(&w);
+    remove(path);
+}
+
+/* S: the save callback writes the image with the CLI's path and encoding. */
+TEST(preview_save_file_writes_the_image)
+{
+    char path[64];
+    snprintf(path, sizeof path, "/tmp/luz-save-%d.ppm", (int)getpid());
+    const float rgb[6] = {1, 0, 0.5f, 0, 1, 0.25f};
+    lz_save_target t = {path, 8, 1};
+    char msg[256];
+    CHECK_EQ(lz_save_file(&t, rgb, 2, 1, msg, sizeof msg), 0);
+    CHECK_CONTAINS(msg, "saved");
+    float *back = NULL;
+    int w = 0, h = 0, maxval = 0;
+    char err[256];
+    CHECK_EQ(lz_image_read(path, &back, &w, &h, &maxval, err, sizeof err), LUZ_OK);
+    CHECK_EQ(w, 2);
+    CHECK_EQ(h, 1);
+    if (back) {
+        CHECK_NEAR(back[2], 128.0 / 255, 1e-6); /* linear 0.5 -> code 128 */
+        CHECK_NEAR(back[4], 1, 1e-6);
+    }
+    free(back);
+    remove(path);
+    lz_save_target bad = {"/nonexistent-dir/x.png", 8, 0};
+    CHECK(lz_save_file(&bad, rgb, 2, 1, msg, sizeof msg) != 0);
 }
