@@ -476,7 +476,14 @@ static void draw_plane(drawer *d, lz_vec3 n, double dist, double scale)
 
 static lz_vec3 fv3(const float *f) { return v3(f[0], f[1], f[2]); }
 
-/* Mesh triangles with flat == want_flat (GL_FLAT for flat faces, GL_SMOOTH otherwise). */
+/*
+ * Mesh triangles with flat == want_flat (GL_FLAT for flat faces, GL_SMOOTH
+ * otherwise).  GL_FLAT colours a face by its last vertex, lit with the face
+ * normal at that vertex's position; under a parallel light without a
+ * highlight that is the face's one colour, as luz traces it.  When the
+ * chapter's tonalization modes land (flat / gouraud / phong per mesh), flat
+ * should select GL_FLAT and gouraud GL_SMOOTH here.
+ */
 static void draw_mesh(drawer *d, const lz_mesh *m, int want_flat)
 {
     for (uint32_t t = 0; t < m->ntris; t++) {
