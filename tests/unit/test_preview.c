@@ -148,6 +148,61 @@ TEST(preview_sphere_centre_lighting)
     luz_scene_destroy(s);
 }
 
+/*
+ * POV-Ray's specular is Blinn's: specular*(N.H)^(1/roughness), H halfway
+ * between L and the direction to the eye (section 2.1 step 6), untinted.
+ * GL with GL_LIGHT_MODEL_LOCAL_VIEWER computes the same per vertex.  Green
+ * channel of a red sphere (pigment green 0): exactly the highlight,
+ * 0.4*(N.H)^2 where N.L > 0, checked at every pixel against the exact hit
+ * within Gouraud's error, away from the terminator (|N.L| < 0.1), where
+ * the highlight is cut off (about 0.1 here) and Gouraud smears the step
+ * (measured 0.032 there, 0.002 elsewhere).
+ */
+TEST(preview_specular_is_blinn)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    luz_scene *s = luz_scene_create();
+    luz_material_desc m;
+    luz_material_desc_init(&m);
+    m.color = (luz_color){1, 0, 0};
+    m.specular = 0.4;
+    m.roughness = 0.5;
+    int mat;
+    luz_scene_add_material(s, &m, &mat);
+    square_camera(s);
+    luz_scene_add_sphere(s, vec(0, 0, 5), 1, mat, NULL);
+    parallel_light(s, vec(-1, 1, -1), 1);
+    float *px = preview(s, 101, 101);
+    CHECK(px != NULL);
+    if (px) {
+        lz_vec3 L = v3_norm(v3(-1, 1, -1));
+        double maxerr = 0, peak = 0;
+        for (int j = 0; j < 101; j++)
+            for (int i = 0; i < 101; i++) {
+                lz_vec3 d = v3_norm(v3((i + 0.5) / 101 - 0.5, 0.5 - (j + 0.5) / 101, 1));
+                double t = 5 * d.z, q = 25 * d.z * d.z - 24;
+                if (q < 0.01)
+                    continue;
+                t -= sqrt(q);
+                lz_vec3 n = v3_sub(v3_scale(d, t), v3(0, 0, 5));
+                lz_vec3 h = v3_norm(v3_sub(L, d));
+                double nh = v3_dot(n, h);
+                double want = v3_dot(n, L) > 0 && nh > 0 ? 0.4 * nh * nh : 0;
+                double got = pix(px, 101, i, j)[1];
+                peak = fmax(peak, got);
+                if (fabs(v3_dot(n, L)) < 0.1)
+                    continue;
+                maxerr = fmax(maxerr, fabs(got - want));
+            }
+        fprintf(stderr, "    measured: highlight error up to %.4f (peak %.4f)\n", maxerr, peak);
+        CHECK(maxerr < 0.01);
+        CHECK(peak > 0.39);
+    }
+    free(px);
+    luz_scene_destroy(s);
+}
+
 /* GL clamps the lit vertex colour to 1: 0.1 + 3*1*(1/sqrt 3) = 1.83 -> 1. */
 TEST(preview_clamps_like_gl)
 {
