@@ -345,6 +345,47 @@ typedef void (*luz_text_fn)(void *user, const char *text);
 LUZ_API luz_status luz_scene_explain_pixel(luz_scene *scene, const luz_render_options *opt,
                                            int x, int y, luz_text_fn write, void *user);
 
+/* ------------------------------------------------------------------------ */
+/* Optional features: OpenGL previews and OpenEXR                           */
+
+/*
+ * 1 if this build has the optional feature: "openexr" (.exr output),
+ * "osmesa" (luz_render_preview_gl), "glfw" (luz_window_run); else 0.
+ */
+LUZ_API int luz_has_feature(const char *name);
+
+/*
+ * Rasterises the committed scene with OpenGL's fixed-function pipeline
+ * through OSMesa, offscreen: POV-Ray's camera as a projection, lights as GL
+ * lights, finishes as GL materials, Gouraud shading.  Shadows, reflection
+ * and refraction are absent by nature.  The image is resized to the
+ * options' size.  LUZ_ERR_UNSUPPORTED in a build without OSMesa (the
+ * message names the Debian package).
+ */
+LUZ_API luz_status luz_render_preview_gl(luz_scene *scene, const luz_render_options *opt,
+                                         luz_image *image);
+
+typedef struct luz_window_options {
+    luz_render_options render; /* size (also the window's), threads, anti-aliasing */
+    const char *title;         /* default "luz" */
+    const char *save_path;     /* the S key writes the image here; NULL: S does nothing */
+    int save_bits;             /* as luz_write_options */
+    int save_linear;
+    const char *watch_path;    /* non-NULL: re-render when this scene file changes */
+    const luz_parse_options *watch_parse; /* options for re-loading it */
+} luz_window_options;
+
+LUZ_API void luz_window_options_init(luz_window_options *opt);
+
+/*
+ * Opens a window showing the ray-traced image filling in progressively
+ * (progress in the title bar).  Keys: R re-render, S save, Q/Esc quit;
+ * dragging orbits the camera around its look_at point (GL preview while
+ * dragging, ray tracing again on release).  Returns when the window is
+ * closed.  LUZ_ERR_UNSUPPORTED without GLFW or without a display.
+ */
+LUZ_API luz_status luz_window_run(luz_scene *scene, const luz_window_options *opt);
+
 #ifdef __cplusplus
 }
 #endif

@@ -12,10 +12,12 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "api/api.h"
 #include "base/diag.h"
 #include "geom/geom.h"
 #include "image/image.h"
 #include "parser/parser.h"
+#include "preview/preview.h"
 #include "scene/accel.h"
 #include "scene/scene.h"
 #include "trace/trace.h"
@@ -55,7 +57,7 @@ const char *luz_status_string(luz_status st)
     return "unknown status";
 }
 
-static luz_status fail(luz_scene *sc, luz_status st, const char *fmt, ...)
+luz_status lz_api_fail(luz_scene *sc, luz_status st, const char *fmt, ...)
 {
     if (sc) {
         va_list ap;
@@ -65,6 +67,10 @@ static luz_status fail(luz_scene *sc, luz_status st, const char *fmt, ...)
     }
     return st;
 }
+
+#define fail lz_api_fail
+
+const lz_scene *lz_api_scene(const luz_scene *sc) { return sc ? sc->s : NULL; }
 
 static void free_texts(luz_scene *sc)
 {
@@ -757,25 +763,35 @@ static luz_status ensure_committed(luz_scene *sc)
     return LUZ_OK;
 }
 
-luz_status luz_render(luz_scene *sc, const luz_render_options *opt, luz_image *im)
+luz_status lz_api_prepare(luz_scene *sc, const luz_render_options *opt, luz_image *im,
+                          lz_render_params *p)
 {
     if (!sc || !im)
-        return fail(sc, LUZ_ERR_INVALID_ARG, "luz_render: NULL argument");
+        return fail(sc, LUZ_ERR_INVALID_ARG, "NULL scene or image");
     luz_status st = ensure_committed(sc);
     if (st)
         return st;
-    lz_render_params p;
-    if ((st = to_params(sc, opt, &p)))
+    if ((st = to_params(sc, opt, p)))
         return st;
-    if (im->w != p.width || im->h != p.height) {
-        float *px = calloc((size_t)p.width * (size_t)p.height * 3, sizeof(float));
+    if (im->w != p->width || im->h != p->height) {
+        float *px = calloc((size_t)p->width * (size_t)p->height * 3, sizeof(float));
         if (!px)
-            return fail(sc, LUZ_ERR_NOMEM, "luz_render: out of memory");
+            return fail(sc, LUZ_ERR_NOMEM, "out of memory for a %dx%d image", p->width,
+                        p->height);
         free(im->px);
         im->px = px;
-        im->w = p.width;
-        im->h = p.height;
+        im->w = p->width;
+        im->h = p->height;
     }
+    return LUZ_OK;
+}
+
+luz_status luz_render(luz_scene *sc, const luz_render_options *opt, luz_image *im)
+{
+    lz_render_params p;
+    luz_status st = lz_api_prepare(sc, opt, im, &p);
+    if (st)
+        return st;
     st = lz_render(sc->s, &p, im->px);
     if (st == LUZ_ERR_CANCELLED)
         return fail(sc, st, "render cancelled");

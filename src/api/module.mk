@@ -1,2 +1,1 @@
-LIB_SRC += src/api/luz.c src/api/default_scene.c
-
+LIB_SRC += src/api/luz.c src/api/default_scene.c src/api/preview_api.c

@@ -24,6 +24,7 @@ typedef struct cli_options {
     int bits, bits_given, linear, quiet;
     int explain, explain_x, explain_y;
     int antialias, aa_depth, jitter;
+    int preview_gl, window, watch;
     double aa_threshold;
     const char *include_dirs[MAX_INCLUDE_DIRS];
     size_t ninclude;
@@ -57,6 +58,14 @@ static void usage(FILE *f)
           "  -t N             threads (0 or absent: all cores); the image is the same for any N\n"
           "  -q               quiet: no progress or information (errors and warnings still shown)\n"
           "  --explain X,Y    print the ray tree of pixel X,Y (0-based from the top-left) and exit\n"
+          "\n"
+          "OpenGL (optional; see luz --version for what this build has):\n"
+          "  --preview-gl     rasterise the scene with OpenGL (OSMesa, offscreen) instead of\n"
+          "                   ray tracing: local lighting with Gouraud shading only, so no\n"
+          "                   shadows, reflection or refraction\n"
+          "  --window         show the render in a window as it fills in; R re-render,\n"
+          "                   S save to the output file, Q/Esc quit, drag to orbit the camera\n"
+          "  --watch          with --window: re-render when the scene file changes\n"
           "  --help           this text\n"
           "  --version        the version\n"
           "\n"
@@ -138,7 +147,17 @@ static int parse_args(int argc, char **argv, cli_options *o)
             return EXIT_OK;
         } else if (strcmp(a, "--version") == 0) {
             printf("luz %s\n", luz_version_string());
+            printf("optional features: openexr %s, osmesa %s, glfw %s\n",
+                   luz_has_feature("openexr") ? "yes" : "no",
+                   luz_has_feature("osmesa") ? "yes" : "no",
+                   luz_has_feature("glfw") ? "yes" : "no");
             return EXIT_OK;
+        } else if (strcmp(a, "--preview-gl") == 0) {
+            o->preview_gl = 1;
+        } else if (strcmp(a, "--window") == 0) {
+            o->window = 1;
+        } else if (strcmp(a, "--watch") == 0) {
+            o->watch = 1;
         } else if (strcmp(a, "-o") == 0) {
             NEED_ARG();
             o->output = next;
@@ -214,6 +233,12 @@ static int parse_args(int argc, char **argv, cli_options *o)
                 o->explain_y, o->width, o->height);
         return EXIT_USAGE;
     }
+    if (o->watch && !o->window)
+        return usage_error("%s", "--watch needs --window");
+    if (o->window && (o->preview_gl || o->explain))
+        return usage_error("%s", "--window cannot be combined with --preview-gl or --explain");
+    if (o->watch && !o->scene)
+        return usage_error("%s", "--watch needs a scene file");
     if (o->output && o->bits_given && ends_with(o->output, ".pfm"))
         return usage_error("--bits does not apply to '%s': PFM is always 32-bit float",
                            o->output);
@@ -343,6 +368,24 @@ int main(int argc, char **argv)
         goto done;
     }
 
+    if (o.window) {
+        luz_window_options wo;
+        luz_window_options_init(&wo);
+        wo.render = ropt;
+        wo.title = o.scene ? o.scene : "luz (default scene)";
+        wo.save_path = output;
+        wo.save_bits = o.bits_given ? o.bits : 0;
+        wo.save_linear = o.linear;
+        wo.watch_path = o.watch ? o.scene : NULL;
+        wo.watch_parse = &popt;
+        ls = luz_window_run(scene, &wo);
+        if (ls != LUZ_OK)
+            fprintf(stderr, "luz: %s\n", luz_scene_last_error(scene));
+        else
+            rc = EXIT_OK;
+        goto done;
+    }
+
     img = luz_image_create(o.width, o.height);
     if (!img) {
         fprintf(stderr, "luz: out of memory for a %dx%d image\n", o.width, o.height);
@@ -354,7 +397,7 @@ int main(int argc, char **argv)
     lz_progress_init(&bar, o.width, !o.quiet);
     ropt.progress = bar.enabled ? on_progress : cancel_only;
     ropt.progress_user = &bar;
-    ls = luz_render(scene, &ropt, img);
+    ls = o.preview_gl ? luz_render_preview_gl(scene, &ropt, img) : luz_render(scene, &ropt, img);
     lz_progress_finish(&bar, ls == LUZ_OK);
     if (ls == LUZ_ERR_CANCELLED || interrupted) {
         fprintf(stderr, "luz: interrupted; %s was not written\n", output);

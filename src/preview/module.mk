@@ -3,5 +3,5 @@
 # which detects the libraries, adds these files and gives ONLY them the
 # GL/OSMesa/GLFW flags and LUZ_HAVE_OSMESA / LUZ_HAVE_GLFW.
 LZ_PREVIEW_SRC := src/preview/gldraw.c src/preview/osmesa.c src/preview/glfw.c \
-	src/preview/none.c src/preview/orbit.c src/preview/support.c src/api/scene_access.c
+	src/preview/none.c src/preview/orbit.c src/preview/support.c
 LZ_PREVIEW_TEST_SRC := tests/unit/test_preview.c
