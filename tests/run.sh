@@ -47,6 +47,13 @@ if [ -z "$T" ]; then
     grep -E '^FAIL|^    ' "$log/cli.txt"
     count cli "$log/cli.txt"
 
+    if [ -x build/test/preview_window ]; then
+        echo "== GL window under Xvfb (tests/preview/run.sh)"
+        sh tests/preview/run.sh build/test/preview_window > "$log/window.txt" 2>&1
+        grep -E '^FAIL|^    |skipped' "$log/window.txt"
+        count window "$log/window.txt"
+    fi
+
     echo "== symbol hygiene (tests/symbols.sh)"
     sh tests/symbols.sh > "$log/symbols.txt" 2>&1
     grep -E '^FAIL|^    ' "$log/symbols.txt"
