@@ -273,9 +273,43 @@ LUZ_API int luz_image_height(const luz_image *image);
 LUZ_API float *luz_image_pixels(luz_image *image);
 LUZ_API const char *luz_image_last_error(const luz_image *image);
 
+/*
+ * Extra layers an image can carry beside its colour (computed by luz_render
+ * when asked for in luz_render_options.layers, written as named layers of
+ * an EXR file), all from the primary ray through each pixel centre.
+ */
+typedef enum luz_layer {
+    LUZ_LAYER_DEPTH,       /* 1 channel: distance along the primary ray; +inf on a miss */
+    LUZ_LAYER_NORMAL,      /* 3: world-space unit normal facing the viewer; 0 on a miss */
+    LUZ_LAYER_ALBEDO,      /* 3: the pigment colour at the first hit */
+    LUZ_LAYER_ILLUMINANCE, /* 3: sum of I_i * f_at,i * cos(theta_i) there, shadows included */
+    LUZ_LAYER_OBJECT,      /* 1: the object id + 1; 0 on a miss */
+    LUZ_LAYER_COUNT
+} luz_layer;
+
+/* The layer's name ("depth", "normal", ...), or NULL. */
+LUZ_API const char *luz_layer_name(luz_layer layer);
+/*
+ * The pixels of a layer (row-major from the top, *channels floats a pixel),
+ * or NULL if the last render did not compute it.  Borrowed from the image.
+ */
+LUZ_API const float *luz_image_layer(const luz_image *image, luz_layer layer, int *channels);
+
+typedef enum luz_exr_compression {
+    LUZ_EXR_ZIP,  /* the default */
+    LUZ_EXR_PIZ,
+    LUZ_EXR_NONE,
+    LUZ_EXR_COMPRESSION_COUNT
+} luz_exr_compression;
+
 typedef struct luz_write_options {
-    int bits;   /* 0 (default): the format's own (8 for PNG/PPM); 8 or 16 for PNG and PPM */
-    int linear; /* 1: write linear values (POV-Ray's File_Gamma=1.0); 0: sRGB */
+    int bits;   /* 0 (default): the format's own (8 for PNG/PPM, half for EXR);
+                   8 or 16 for PNG and PPM; 16 (half) or 32 (float) for EXR */
+    int linear; /* 1: write linear values (POV-Ray's File_Gamma=1.0); 0: sRGB.  PFM and
+                   EXR are always linear and unclamped */
+    luz_exr_compression exr_compression; /* default zip */
+    unsigned exr_layers; /* layers to write into an EXR file (bits 1u << LUZ_LAYER_...);
+                            each must have been computed by the render */
 } luz_write_options;
 
 LUZ_API void luz_write_options_init(luz_write_options *opt);
@@ -309,6 +343,7 @@ typedef struct luz_render_options {
     int jitter;          /* default 1 when AA is on; luz's own reproducible jitter */
     luz_progress_fn progress;
     void *progress_user;
+    unsigned layers;     /* extra layers to compute: bits (1u << LUZ_LAYER_...); default 0 */
 } luz_render_options;
 
 LUZ_API void luz_render_options_init(luz_render_options *opt);

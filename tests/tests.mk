@@ -1,1 +1,1 @@
-TEST_SRC += tests/unit/test_api.c tests/unit/test_regress.c
+TEST_SRC += tests/unit/test_api.c tests/unit/test_regress.c tests/unit/test_layers.c

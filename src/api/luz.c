@@ -20,6 +20,7 @@
 #include "preview/preview.h"
 #include "scene/accel.h"
 #include "scene/scene.h"
+#include "trace/aov.h"
 #include "trace/trace.h"
 
 struct luz_scene {
@@ -36,8 +37,18 @@ struct luz_scene {
 struct luz_image {
     int w, h;
     float *px;
+    float *layers[LUZ_LAYER_COUNT]; /* NULL unless the last render computed them */
+    char camera[320];               /* the camera of the last render, for EXR headers */
     char error[512];
 };
+
+static void free_layers(luz_image *im)
+{
+    for (int k = 0; k < LUZ_LAYER_COUNT; k++) {
+        free(im->layers[k]);
+        im->layers[k] = NULL;
+    }
+}
 
 const char *luz_version_string(void) { return LUZ_VERSION_STRING; }
 
@@ -687,6 +698,7 @@ void luz_image_destroy(luz_image *im)
 {
     if (!im)
         return;
+    free_layers(im);
     free(im->px);
     free(im);
 }
@@ -699,9 +711,72 @@ const char *luz_image_last_error(const luz_image *im) { return im ? im->error : 
 void luz_write_options_init(luz_write_options *opt)
 {
     if (opt) {
+        memset(opt, 0, sizeof *opt);
         opt->bits = 0; /* the format's default: 8 for PNG/PPM, float for PFM, half for EXR */
-        opt->linear = 0;
+        opt->exr_compression = LUZ_EXR_ZIP;
     }
+}
+
+const char *luz_layer_name(luz_layer layer)
+{
+    if ((int)layer < 0 || layer >= LUZ_LAYER_COUNT)
+        return NULL;
+    return lz_aov_name((lz_aov)layer);
+}
+
+const float *luz_image_layer(const luz_image *im, luz_layer layer, int *channels)
+{
+    if (!im || (int)layer < 0 || layer >= LUZ_LAYER_COUNT || !im->layers[layer])
+        return NULL;
+    if (channels)
+        *channels = lz_aov_channels((lz_aov)layer);
+    return im->layers[layer];
+}
+
+static luz_status write_exr(luz_image *im, const char *path, const luz_write_options *o)
+{
+    if (o->bits != 0 && o->bits != 16 && o->bits != 32) {
+        snprintf(im->error, sizeof im->error,
+                 "%s: EXR stores half (16) or float (32) values, not %d bits", path, o->bits);
+        return LUZ_ERR_INVALID_ARG;
+    }
+    if ((int)o->exr_compression < 0 || o->exr_compression >= LUZ_EXR_COMPRESSION_COUNT) {
+        snprintf(im->error, sizeof im->error, "%s: unknown EXR compression", path);
+        return LUZ_ERR_INVALID_ARG;
+    }
+    lz_exr_layer layers[LUZ_LAYER_COUNT];
+    static const char *const xyz[3] = {"X", "Y", "Z"};
+    static const char *const id[1] = {"id"};
+    int n = 0;
+    for (int k = 0; k < LUZ_LAYER_COUNT; k++) {
+        if (!(o->exr_layers & (1u << k)))
+            continue;
+        if (!im->layers[k]) {
+            snprintf(im->error, sizeof im->error,
+                     "%s: the layer '%s' was not computed by the render", path,
+                     lz_aov_name((lz_aov)k));
+            return LUZ_ERR_INVALID_ARG;
+        }
+        layers[n].name = lz_aov_name((lz_aov)k);
+        layers[n].channels = lz_aov_channels((lz_aov)k);
+        layers[n].channel_names = k == LUZ_LAYER_NORMAL ? xyz : k == LUZ_LAYER_OBJECT ? id : NULL;
+        layers[n].data = im->layers[k];
+        n++;
+    }
+    const char *names[2] = {"luz_version", "luz_camera"};
+    const char *values[2] = {LUZ_VERSION_STRING, im->camera};
+    lz_exr_options eo;
+    lz_exr_options_init(&eo);
+    eo.full_float = o->bits == 32;
+    eo.compression = o->exr_compression == LUZ_EXR_PIZ    ? LZ_EXR_PIZ
+                     : o->exr_compression == LUZ_EXR_NONE ? LZ_EXR_NONE
+                                                          : LZ_EXR_ZIP;
+    eo.layers = layers;
+    eo.nlayers = n;
+    eo.attr_names = names;
+    eo.attr_values = values;
+    eo.nattrs = im->camera[0] ? 2 : 1;
+    return lz_image_write_exr(im->px, im->w, im->h, path, &eo, im->error, sizeof im->error);
 }
 
 luz_status luz_image_write(luz_image *im, const char *path, const luz_write_options *opt)
@@ -713,6 +788,13 @@ luz_status luz_image_write(luz_image *im, const char *path, const luz_write_opti
     if (opt)
         o = *opt;
     im->error[0] = 0;
+    if (lz_image_format_of(path) == LZ_FORMAT_EXR && lz_image_have_exr())
+        return write_exr(im, path, &o);
+    if (o.exr_layers) {
+        snprintf(im->error, sizeof im->error, "%s: extra layers can only be written to .exr",
+                 path);
+        return LUZ_ERR_INVALID_ARG;
+    }
     return lz_image_write(im->px, im->w, im->h, path, o.bits, o.linear, im->error,
                           sizeof im->error);
 }
@@ -792,11 +874,36 @@ luz_status luz_render(luz_scene *sc, const luz_render_options *opt, luz_image *i
     luz_status st = lz_api_prepare(sc, opt, im, &p);
     if (st)
         return st;
+    free_layers(im);
     st = lz_render(sc->s, &p, im->px);
     if (st == LUZ_ERR_CANCELLED)
         return fail(sc, st, "render cancelled");
     if (st)
         return fail(sc, st, "render failed: %s", luz_status_string(st));
+    const lz_camera *c = &sc->s->camera;
+    snprintf(im->camera, sizeof im->camera,
+             "location <%.9g, %.9g, %.9g> direction <%.9g, %.9g, %.9g> right <%.9g, %.9g, %.9g> "
+             "up <%.9g, %.9g, %.9g>",
+             c->location.x, c->location.y, c->location.z, c->direction.x, c->direction.y,
+             c->direction.z, c->right.x, c->right.y, c->right.z, c->up.x, c->up.y, c->up.z);
+    unsigned mask = opt ? opt->layers & ((1u << LUZ_LAYER_COUNT) - 1) : 0;
+    if (mask) {
+        size_t npx = (size_t)p.width * (size_t)p.height;
+        for (int k = 0; k < LUZ_LAYER_COUNT; k++) {
+            if (!(mask & (1u << k)))
+                continue;
+            im->layers[k] = malloc(npx * (size_t)lz_aov_channels((lz_aov)k) * sizeof(float));
+            if (!im->layers[k]) {
+                free_layers(im);
+                return fail(sc, LUZ_ERR_NOMEM, "out of memory for the image layers");
+            }
+        }
+        st = lz_render_aovs(sc->s, p.width, p.height, mask, im->layers);
+        if (st) {
+            free_layers(im);
+            return fail(sc, st, "render failed: %s", luz_status_string(st));
+        }
+    }
     return LUZ_OK;
 }
 

@@ -25,6 +25,8 @@ typedef struct cli_options {
     int explain, explain_x, explain_y;
     int antialias, aa_depth, jitter;
     int preview_gl, window, watch;
+    int exr_float, exr_compression;
+    unsigned layers;
     double aa_threshold;
     const char *include_dirs[MAX_INCLUDE_DIRS];
     size_t ninclude;
@@ -44,6 +46,11 @@ static void usage(FILE *f)
           "                   default: the scene's name with .png (luz.png for the default scene)\n"
           "  --bits N         8 (default) or 16 bits a channel, PNG and PPM only\n"
           "  --linear         write linear values (POV-Ray's File_Gamma=1.0) instead of sRGB\n"
+          "  .exr output (builds with OpenEXR): linear half floats, unclamped;\n"
+          "  --float          32-bit floats instead of half\n"
+          "  --exr-compression zip|piz|none   (default zip)\n"
+          "  --layers LIST    extra EXR layers, comma-separated: depth, normal, albedo,\n"
+          "                   illuminance, object\n"
           "\n"
           "Image:\n"
           "  -W N, -H N       width and height in pixels (default 640x480; +W640 +H480 also work)\n"
@@ -123,6 +130,26 @@ static int ends_with(const char *s, const char *suffix)
     return 1;
 }
 
+/* "depth,normal" -> layer bits; 0 on an unknown name. */
+static int parse_layers(const char *list, unsigned *mask)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", list);
+    *mask = 0;
+    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+        int found = 0;
+        for (int k = 0; k < LUZ_LAYER_COUNT; k++) {
+            if (strcmp(tok, luz_layer_name((luz_layer)k)) == 0) {
+                *mask |= 1u << k;
+                found = 1;
+            }
+        }
+        if (!found)
+            return 0;
+    }
+    return *mask != 0;
+}
+
 /* Returns -1 to go on, else an exit status. */
 static int parse_args(int argc, char **argv, cli_options *o)
 {
@@ -152,6 +179,23 @@ static int parse_args(int argc, char **argv, cli_options *o)
                    luz_has_feature("osmesa") ? "yes" : "no",
                    luz_has_feature("glfw") ? "yes" : "no");
             return EXIT_OK;
+        } else if (strcmp(a, "--float") == 0) {
+            o->exr_float = 1;
+        } else if (strcmp(a, "--exr-compression") == 0) {
+            NEED_ARG();
+            if (strcmp(next, "zip") == 0)
+                o->exr_compression = LUZ_EXR_ZIP;
+            else if (strcmp(next, "piz") == 0)
+                o->exr_compression = LUZ_EXR_PIZ;
+            else if (strcmp(next, "none") == 0)
+                o->exr_compression = LUZ_EXR_NONE;
+            else
+                return usage_error("--exr-compression takes zip, piz or none, not '%s'", next);
+        } else if (strcmp(a, "--layers") == 0) {
+            NEED_ARG();
+            if (!parse_layers(next, &o->layers))
+                return usage_error("--layers takes a comma-separated list of depth, normal, "
+                                   "albedo, illuminance, object, not '%s'", next);
         } else if (strcmp(a, "--preview-gl") == 0) {
             o->preview_gl = 1;
         } else if (strcmp(a, "--window") == 0) {
@@ -233,6 +277,13 @@ static int parse_args(int argc, char **argv, cli_options *o)
                 o->explain_y, o->width, o->height);
         return EXIT_USAGE;
     }
+    int exr = o->output && ends_with(o->output, ".exr");
+    if ((o->layers || o->exr_float || o->exr_compression) && !exr)
+        return usage_error("%s", "--layers, --float and --exr-compression need an .exr output (-o FILE.exr)");
+    if (exr && o->bits_given && o->bits == 8)
+        return usage_error("%s", "EXR stores half or float values: --bits 8 does not apply");
+    if (o->layers && o->preview_gl)
+        return usage_error("%s", "--layers needs a ray-traced render, not --preview-gl");
     if (o->watch && !o->window)
         return usage_error("%s", "--watch needs --window");
     if (o->window && (o->preview_gl || o->explain))
@@ -358,6 +409,7 @@ int main(int argc, char **argv)
     ropt.aa_threshold = o.aa_threshold;
     ropt.aa_depth = o.aa_depth;
     ropt.jitter = o.jitter;
+    ropt.layers = o.layers;
 
     if (o.explain) {
         ls = luz_scene_explain_pixel(scene, &ropt, o.explain_x, o.explain_y, write_stdout, NULL);
@@ -410,7 +462,11 @@ int main(int argc, char **argv)
     luz_write_options wopt;
     luz_write_options_init(&wopt);
     wopt.bits = o.bits_given ? o.bits : 0; /* 0: the format's default */
+    if (o.exr_float)
+        wopt.bits = 32;
     wopt.linear = o.linear;
+    wopt.exr_compression = (luz_exr_compression)o.exr_compression;
+    wopt.exr_layers = o.layers;
     ls = luz_image_write(img, output, &wopt);
     if (ls != LUZ_OK) {
         fprintf(stderr, "luz: %s\n", luz_image_last_error(img));
