@@ -178,6 +178,7 @@ static luz_status run(lz_scene *s, const char *path, const char *text, const cha
                 break;
             statement(P, &t);
         }
+        s->globals.language_version = P->version;
     }
     if (P->nerrors)
         st = LUZ_ERR_PARSE;

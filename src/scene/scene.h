@@ -206,6 +206,9 @@ typedef struct lz_globals {
     double assumed_gamma; /* default 1 */
     lz_rgb ambient_light; /* default 1 */
     lz_colour background; /* default black */
+    /* Added by the parser: the scene's #version at the end of parsing (POV-Ray
+     * uses legacy formulas below 3.7, section 2.1); 0 = not from a .pov file (3.7). */
+    double language_version;
 } lz_globals;
 
 typedef struct lz_scene {

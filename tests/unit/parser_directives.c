@@ -163,6 +163,7 @@ TEST(parser_comments_and_version)
     PT_OK(&r);
     CHECK_NEAR(pt_radius(&r, 0), 3.6, 1e-12);
     CHECK_NEAR(pt_radius(&r, 1), 4.7, 1e-12);
+    CHECK_NEAR(r.s->globals.language_version, 3.7, 1e-12);
     pt_free(&r);
 }
 
