@@ -790,6 +790,29 @@ static void dir_include(pz *P, const pz_tok *d)
     P->frames[P->nframes - 1].scope_base = P->nscopes - 1;
 }
 
+/* #default { texture {...} | pigment {...} | finish {...} }: the texture new textures start from. */
+static void dir_default(pz *P)
+{
+    pz_tok open = *pz_expect(P, '{', "after #default");
+    for (;;) {
+        pz_tok t = *pz_next(P);
+        if (t.type == TK_KW && t.kw == KW_texture)
+            P->deftex = *pz_texture_block(P);
+        else if (t.type == TK_KW && t.kw == KW_pigment)
+            pz_pigment_block(P, &P->deftex.pigment);
+        else if (t.type == TK_KW && t.kw == KW_finish)
+            pz_finish_block(P, &P->deftex.finish);
+        else if (t.type == TK_KW && t.kw == KW_UNSUPPORTED)
+            pz_fatal_at(P, &t, "'%.*s' is not supported by luz", t.len, t.s);
+        else {
+            pz_unget(P);
+            break;
+        }
+        P->deftex_set = 1;
+    }
+    pz_close(P, &open, "#default");
+}
+
 static void dir_message(pz *P, const pz_tok *d)
 {
     const char *text = pz_string(P);
@@ -841,6 +864,7 @@ static void directive(pz *P, pz_tok d)
     case KW_debug:
     case KW_warning:
     case KW_error: dir_message(P, &d); break;
+    case KW_default: dir_default(P); break;
     default:
         if (d.kw == KW_UNSUPPORTED)
             pz_fatal_at(P, &d, "'#%.*s' is not supported by luz", d.len, d.s);

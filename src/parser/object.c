@@ -214,8 +214,7 @@ static lz_texture *target_texture(pz *P, pz_obj *ob, const pz_tok *kw)
     lz_texture **slot = texture_slot(ob);
     if (!*slot) {
         *slot = pz_alloc(P, sizeof **slot);
-        lz_pigment_default(&(*slot)->pigment);
-        lz_finish_default(&(*slot)->finish);
+        **slot = P->deftex;
     }
     return *slot;
 }
@@ -568,7 +567,8 @@ void pz_emit(pz *P, pz_obj *ob)
     switch (ob->kind) {
     case PO_SHAPE: {
         lz_object o = ob->o;
-        o.texture = pool_texture(P, ob->o.texture);
+        /* no texture: POV-Ray's default texture, as #default has left it */
+        o.texture = pool_texture(P, ob->o.texture ? ob->o.texture : P->deftex_set ? &P->deftex : NULL);
         o.interior = pool_interior(P, ob->o.interior);
         if (o.has_xform && lz_xform_is_identity(&o.xform))
             o.has_xform = 0;

@@ -152,6 +152,8 @@ static luz_status run(lz_scene *s, const char *path, const char *text, const cha
     if (opt)
         P->opt = *opt;
     P->version = 3.7;
+    lz_pigment_default(&P->deftex.pigment);
+    lz_finish_default(&P->deftex.finish);
     pz_kw_init(&P->kwt);
     luz_status st = LUZ_OK;
     if (setjmp(P->fail) == 0) {

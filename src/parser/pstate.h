@@ -203,6 +203,8 @@ typedef struct pz {
     int depth;         /* grammar recursion depth, against stack overflow */
 
     double version;
+    lz_texture deftex; /* POV-Ray's default texture, changed by #default */
+    int deftex_set;
     uint32_t *streams;  /* seed() / rand() streams */
     int nstreams, capstreams;
     int camera_seen;

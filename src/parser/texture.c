@@ -400,8 +400,7 @@ lz_texture *pz_texture_block(pz *P)
 {
     pz_tok open = *pz_expect(P, '{', "after 'texture'");
     lz_texture *t = pz_alloc(P, sizeof *t);
-    lz_pigment_default(&t->pigment);
-    lz_finish_default(&t->finish);
+    *t = P->deftex; /* a new texture starts as the default texture (#default) */
     pz_parse_texture_body(P, t);
     pz_close(P, &open, "texture");
     return t;

@@ -333,14 +333,14 @@ pz_value pz_rvalue(pz *P)
         case KW_pigment: {
             pz_next(P);
             lz_pigment *pg = pz_alloc(P, sizeof *pg);
-            lz_pigment_default(pg);
+            *pg = P->deftex.pigment;
             pz_pigment_block(P, pg);
             return boxed(PV_PIGMENT, pg);
         }
         case KW_finish: {
             pz_next(P);
             lz_finish *f = pz_alloc(P, sizeof *f);
-            lz_finish_default(f);
+            *f = P->deftex.finish;
             pz_finish_block(P, f);
             return boxed(PV_FINISH, f);
         }

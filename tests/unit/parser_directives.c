@@ -176,3 +176,21 @@ TEST(parser_include_search)
     CHECK_NEAR(pt_radius(&r, 0), 11, 0);
     pt_free(&r);
 }
+
+TEST(parser_default_texture)
+{
+    pt_result r;
+    pt_parse(&r, "sphere { 0, 1 }\n"
+                 "#default { finish { ambient 0.3 } }\n"
+                 "sphere { 0, 2 }\n"
+                 "sphere { 0, 3 pigment { rgb 1 } }\n"
+                 "sphere { 0, 4 texture { finish { diffuse 0.2 } } }\n");
+    PT_OK(&r);
+    CHECK(r.s->objects[0]->texture == NULL); /* the scene's default applies */
+    CHECK(r.s->objects[1]->texture->finish.ambient.r == (double)0.3f);
+    CHECK(r.s->objects[2]->texture->finish.ambient.g == (double)0.3f);
+    CHECK_NEAR(r.s->objects[2]->texture->pigment.colour[0].r, 1, 0);
+    CHECK(r.s->objects[3]->texture->finish.ambient.b == (double)0.3f);
+    CHECK(r.s->objects[3]->texture->finish.diffuse == (double)0.2f);
+    pt_free(&r);
+}
