@@ -4,8 +4,11 @@
  *
  * Pipeline: scan.c turns bytes into tokens (with file:line:col); directive.c
  * sits on top of it and executes #directives, conditionals, loops, includes
- * and macro calls while handing plain tokens to the grammar (expr.c for
- * values, texture.c, object.c, mesh.c, items.c for the scene statements).
+ * and macro calls while handing plain tokens to the grammar: expr.c
+ * (numbers, vectors, colours), values.c (#declare values, strings, arrays),
+ * texture.c, object.c, mesh.c, items.c (camera, lights) and parser.c (the
+ * top level).  keywords.c and symtab.c hold the keyword and identifier
+ * tables.
  * Like POV-Ray, directives are executed when the token stream reaches them,
  * and a macro call is a re-reading of the macro's body text.
  *
@@ -251,10 +254,19 @@ void pz_push_frame(pz *P, pz_src *src, const char *p, int line, const char *line
                    pz_fkind kind);
 /* Raw token from the current frame (directives come back as TK_DIRECTIVE). */
 void pz_scan(pz *P, pz_tok *t);
-/* Skips raw text to the next directive at nesting depth 0 among the given names. */
+/*
+ * Skips raw text (false branches, macro bodies, finished loops) to the #end
+ * at nesting depth 0, or with stop_at_else also to #else #elseif #case
+ * #range #break; returns that directive's keyword.  End of text: fatal,
+ * reported at `opened` ("<what> has no matching #end").
+ */
 int pz_skip_to(pz *P, const pz_tok *opened, const char *what, int stop_at_else);
-/* Fast path for mesh2 lists: parses "<n, n, n>" of plain number literals straight
- * from the buffer; returns the count of components read (0: not that simple). */
+/*
+ * Fast path for mesh2 lists: reads "<n, n, n>" of plain number literals
+ * straight from the buffer (position in P->fast_at) and returns the number of
+ * components; 0 (nothing consumed) when the text is anything else or a token
+ * is pushed back.  pz_fast_comma takes a ',' the same way (1 if it did).
+ */
 int pz_fast_vector(pz *P, double *out, int maxn);
 int pz_fast_comma(pz *P);
 
@@ -275,20 +287,22 @@ void pz_unsupported(pz *P, const pz_tok *t);
 
 /* ---- expr.c ---- */
 double pz_float(pz *P);
-double pz_float_component(pz *P);
-/* After an identifier token: its value, array indices included; NULL if unknown. */
-const pz_value *pz_ident_lookup(pz *P, const pz_tok *name);
-/* Type of an identifier's value as the grammar sees it (arrays: their first element's). */
-pz_vtype pz_ident_type(pz *P, const pz_tok *name);
+double pz_float_component(pz *P);    /* additive level: '>' ends it (lists inside < >) */
 lz_vec3 pz_vector(pz *P);            /* floats promote to <f,f,f> */
 void pz_vector_n(pz *P, double *v, int n);
 lz_colour pz_colour(pz *P);          /* with optional color/colour keyword */
 pz_value pz_expression(pz *P);       /* numeric value (n 1..5) */
-pz_value pz_rvalue(pz *P);           /* anything #declare accepts */
-char *pz_string(pz *P);
 int pz_starts_float(pz *P);          /* next token can start a numeric expression */
 int pz_starts_colour(pz *P);
 lz_colour pz_colour_of(const pz_value *v);
+
+/* ---- values.c ---- */
+pz_value pz_rvalue(pz *P);           /* anything #declare accepts */
+char *pz_string(pz *P);              /* a string expression (arena) */
+/* After an identifier token: its value, array indices included; NULL if unknown. */
+const pz_value *pz_ident_lookup(pz *P, const pz_tok *name);
+/* Type of an identifier's value as the grammar sees it (arrays: their first element's). */
+pz_vtype pz_ident_type(pz *P, const pz_tok *name);
 
 /* ---- texture.c ---- */
 void pz_parse_pigment_body(pz *P, lz_pigment *pg);
