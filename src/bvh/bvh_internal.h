@@ -33,6 +33,12 @@ uint64_t lz_mesh_accel_hash(const lz_mesh_accel *a);
  */
 int lz_mesh_accel_has_simd(void);
 void lz_mesh_accel_force_portable(int on);
+/*
+ * Trees built while set use 4-wide nodes even on AVX2 CPUs (which get
+ * 8-wide nodes otherwise); force_portable implies it.  Width of a tree: 4 or 8.
+ */
+void lz_mesh_accel_force_width4(int on);
+int lz_mesh_accel_width(const lz_mesh_accel *a);
 
 typedef struct lz_mesh_accel_stats {
     uint32_t nodes, leaves, tris;

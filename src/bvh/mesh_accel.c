@@ -43,6 +43,19 @@
 #define LZ_BVH_SSE 0
 #endif
 
+/*
+ * AVX2 8-wide nodes: compiled into every x86-64 build with GCC or clang
+ * (function target attributes) and chosen at build time when the CPU has
+ * AVX2, so the default build gets them without -mavx2.  Leaves stay 4-wide.
+ */
+#if LZ_BVH_SSE && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(LZ_NO_AVX2)
+#define LZ_BVH_AVX2 1
+#include <immintrin.h>
+#define LZ_AVX2_FN __attribute__((target("avx2")))
+#else
+#define LZ_BVH_AVX2 0
+#endif
+
 #if defined(__clang__)
 #pragma STDC FP_CONTRACT OFF
 #endif
@@ -58,20 +71,45 @@ typedef struct tri4 {
     uint32_t prim[4];
 } tri4;
 
+/* 8-wide: the same rows with 8 lanes; 256 bytes, four whole cache lines. */
+typedef struct node8 {
+    float b[6][8];
+    int32_t child[8];
+} node8;
+
 struct lz_mesh_accel {
+    int width;       /* 4: nodes; 8: nodes8 */
     node4 *nodes;
+    node8 *nodes8;
     tri4 *blocks;
     uint32_t nnodes, nblocks, ntris;
     int depth;
 };
 
-/* Deep enough for any tree build.c makes (depth <= 64 SAH levels + 32 halvings). */
-#define STACK_MAX 512
+/* Deep enough for any tree build.c makes (depth <= 64 SAH levels + 32 halvings, 7 pushes each). */
+#define STACK_MAX 1024
 
-static int force_portable;
+static int force_portable, force_width4;
 
 int lz_mesh_accel_has_simd(void) { return LZ_BVH_SSE; }
 void lz_mesh_accel_force_portable(int on) { force_portable = on; }
+void lz_mesh_accel_force_width4(int on) { force_width4 = on; }
+
+static int cpu_has_avx2(void)
+{
+#if LZ_BVH_AVX2
+    static int has = -1;
+    if (has < 0) {
+        __builtin_cpu_init();
+        has = __builtin_cpu_supports("avx2") != 0;
+    }
+    return has;
+#else
+    return 0;
+#endif
+}
+
+int lz_mesh_accel_width(const lz_mesh_accel *a) { return a ? a->width : 0; }
 
 /* ---- build ---- */
 
@@ -92,7 +130,7 @@ static double node_area(const lzb_node *n)
 }
 
 /* The children a 4-wide node made from binary node slot gets (the rule of collapse()). */
-static int open_children(const lzb_node *nodes, uint32_t slot, uint32_t ch[4])
+static int open_children(const lzb_node *nodes, uint32_t slot, uint32_t ch[8], int width)
 {
     int nc = 0;
     if (nodes[slot].b & LZB_LEAF) {
@@ -101,7 +139,7 @@ static int open_children(const lzb_node *nodes, uint32_t slot, uint32_t ch[4])
     }
     ch[nc++] = nodes[slot].a;
     ch[nc++] = nodes[slot].b;
-    while (nc < 4) {
+    while (nc < width) {
         int best = -1;
         double ba = -1.0;
         for (int i = 0; i < nc; i++) {
@@ -125,21 +163,21 @@ static int open_children(const lzb_node *nodes, uint32_t slot, uint32_t ch[4])
     return nc;
 }
 
-static uint32_t count_nodes4(const lzb_node *nodes, uint32_t slot)
+static uint32_t count_nodes(const lzb_node *nodes, uint32_t slot, int width)
 {
-    uint32_t ch[4], c = 1;
-    int nc = open_children(nodes, slot, ch);
+    uint32_t ch[8], c = 1;
+    int nc = open_children(nodes, slot, ch, width);
     for (int i = 0; i < nc; i++)
         if (!(nodes[ch[i]].b & LZB_LEAF))
-            c += count_nodes4(nodes, ch[i]);
+            c += count_nodes(nodes, ch[i], width);
     return c;
 }
 
 static int32_t collapse(collapse_ctx *c, uint32_t slot, int depth)
 {
     const lzb_node *nodes = c->t->nodes;
-    uint32_t ch[4];
-    int nc = open_children(nodes, slot, ch);
+    uint32_t ch[8];
+    int nc = open_children(nodes, slot, ch, 4);
     int32_t me = (int32_t)c->a->nnodes++;
     memset(c->a->nodes[me].pad, 0, sizeof c->a->nodes[me].pad);
     if (depth + 1 > c->a->depth)
@@ -166,6 +204,41 @@ static int32_t collapse(collapse_ctx *c, uint32_t slot, int depth)
         } else {
             int32_t sub = collapse(c, ch[i], depth + 1);
             c->a->nodes[me].child[i] = sub;
+        }
+    }
+    return me;
+}
+
+static int32_t collapse8(collapse_ctx *c, uint32_t slot, int depth)
+{
+    const lzb_node *nodes = c->t->nodes;
+    uint32_t ch[8];
+    int nc = open_children(nodes, slot, ch, 8);
+    int32_t me = (int32_t)c->a->nnodes++;
+    if (depth + 1 > c->a->depth)
+        c->a->depth = depth + 1;
+    for (int i = 0; i < 8; i++) {
+        node8 *n = &c->a->nodes8[me];
+        if (i >= nc) {
+            for (int k = 0; k < 3; k++) {
+                n->b[2 * k][i] = HUGE_VALF;
+                n->b[2 * k + 1][i] = -HUGE_VALF;
+            }
+            n->child[i] = -1;
+            continue;
+        }
+        const lzb_node *bn = &nodes[ch[i]];
+        for (int k = 0; k < 3; k++) {
+            n->b[2 * k][i] = bn->lo[k];
+            n->b[2 * k + 1][i] = bn->hi[k];
+        }
+        if (bn->b & LZB_LEAF) {
+            uint32_t blk = c->a->nblocks++;
+            c->leaf_slot[blk] = ch[i];
+            n->child[i] = ~(int32_t)blk;
+        } else {
+            int32_t sub = collapse8(c, ch[i], depth + 1);
+            c->a->nodes8[me].child[i] = sub;
         }
     }
     return me;
@@ -261,26 +334,35 @@ lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
         free(a);
         return NULL;
     }
-    /* Binary tree of L leaves: L blocks; the 4-wide nodes are counted first. */
-    uint32_t cap = (t.nnodes + 1) / 2, cap4 = count_nodes4(t.nodes, 0);
+    /* Binary tree of L leaves: L blocks; the wide nodes are counted first. */
+    a->width = (cpu_has_avx2() && !force_portable && !force_width4) ? 8 : 4;
+    uint32_t cap = (t.nnodes + 1) / 2, capw = count_nodes(t.nodes, 0, a->width);
     collapse_ctx c;
     c.t = &t;
     c.m = m;
     c.a = a;
     c.leaf_slot = malloc((size_t)cap * sizeof *c.leaf_slot);
-    a->nodes = alloc16((size_t)cap4 * sizeof *a->nodes);
-    if (!c.leaf_slot || !a->nodes) {
+    if (a->width == 8)
+        a->nodes8 = alloc16((size_t)capw * sizeof *a->nodes8);
+    else
+        a->nodes = alloc16((size_t)capw * sizeof *a->nodes);
+    if (!c.leaf_slot || (!a->nodes && !a->nodes8)) {
         free(c.leaf_slot);
         free(a->nodes);
+        free(a->nodes8);
         lzb_free(&t);
         free(a);
         return NULL;
     }
-    collapse(&c, 0, 0);
+    if (a->width == 8)
+        collapse8(&c, 0, 0);
+    else
+        collapse(&c, 0, 0);
     a->blocks = alloc16((size_t)a->nblocks * sizeof *a->blocks);
     if (!a->blocks) {
         free(c.leaf_slot);
         free(a->nodes);
+        free(a->nodes8);
         lzb_free(&t);
         free(a);
         return NULL;
@@ -298,6 +380,7 @@ void lz_mesh_accel_free(lz_mesh_accel *a)
     if (!a)
         return;
     free(a->nodes);
+    free(a->nodes8);
     free(a->blocks);
     free(a);
 }
@@ -306,7 +389,8 @@ size_t lz_mesh_accel_bytes(const lz_mesh_accel *a)
 {
     if (!a)
         return 0;
-    return sizeof *a + (size_t)a->nnodes * sizeof(node4) + (size_t)a->nblocks * sizeof(tri4);
+    return sizeof *a + (size_t)a->nnodes * (a->width == 8 ? sizeof(node8) : sizeof(node4)) +
+           (size_t)a->nblocks * sizeof(tri4);
 }
 
 uint64_t lz_mesh_accel_hash(const lz_mesh_accel *a)
@@ -314,7 +398,10 @@ uint64_t lz_mesh_accel_hash(const lz_mesh_accel *a)
     uint64_t h = 1469598103934665603ull;
     if (!a)
         return h;
-    h = lzb_fnv(h, a->nodes, (size_t)a->nnodes * sizeof *a->nodes);
+    if (a->width == 8)
+        h = lzb_fnv(h, a->nodes8, (size_t)a->nnodes * sizeof *a->nodes8);
+    else
+        h = lzb_fnv(h, a->nodes, (size_t)a->nnodes * sizeof *a->nodes);
     h = lzb_fnv(h, a->blocks, (size_t)a->nblocks * sizeof *a->blocks);
     return h;
 }
@@ -647,7 +734,7 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
                 int32_t c1 = n->child[i1];
                 prefetch_child(a, c0);
                 prefetch_child(a, c1);
-                if (any) {
+                if (any && sp + 3 < STACK_MAX) {
                     /* Any hit: nothing is culled by distance before the first hit, so
                      * sorting buys little; storage order, the first child next. */
                     st[sp] = c1;
@@ -749,6 +836,150 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
     }
 }
 
+#if LZ_BVH_AVX2
+typedef struct sray8 {
+    __m256 o[3], inv[3], invf[3];
+} sray8;
+
+LZ_AVX2_FN static inline int node8_test(const node8 *n, const sray8 *q, const int *nb, const int *fb,
+                                        __m256 tmin, __m256 tmax, float tn[8])
+{
+    __m256 lo = tmin, hi = tmax;
+    for (int k = 0; k < 3; k++) {
+        __m256 t0 = _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(n->b[nb[k]]), q->o[k]), q->inv[k]);
+        __m256 t1 = _mm256_mul_ps(_mm256_sub_ps(_mm256_loadu_ps(n->b[fb[k]]), q->o[k]), q->invf[k]);
+        lo = _mm256_max_ps(t0, lo); /* returns lo when t0 is NaN, as the 4-wide test */
+        hi = _mm256_min_ps(t1, hi);
+    }
+    _mm256_storeu_ps(tn, lo);
+    return _mm256_movemask_ps(_mm256_cmp_ps(lo, hi, _CMP_LE_OQ));
+}
+
+static inline void prefetch_child8(const lz_mesh_accel *a, int32_t c)
+{
+    const char *p;
+    if (c >= 0) {
+        p = (const char *)&a->nodes8[c];
+        __builtin_prefetch(p + 128);
+        __builtin_prefetch(p + 192);
+    } else {
+        p = (const char *)&a->blocks[~c];
+        __builtin_prefetch(p + 128);
+    }
+    __builtin_prefetch(p);
+    __builtin_prefetch(p + 64);
+}
+
+/* traverse() for 8-wide nodes: the same order of visits, the same leaves and tests. */
+LZ_AVX2_FN static int traverse8(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhit *h)
+{
+    int32_t st[STACK_MAX];
+    float sd[STACK_MAX];
+    int sp = 0, found = 0;
+    int32_t cur = 0;
+    const float tmin = p->tmin > 0 ? lzb_round_down(p->tmin) : (float)p->tmin;
+    float tmax = lzb_round_up(p->tmax);
+    const __m128 vtmin = _mm_set1_ps(tmin);
+    const __m256 vtmin8 = _mm256_set1_ps(tmin);
+    sray sq;
+    setup_sray(&sq, q);
+    sray8 q8;
+    for (int k = 0; k < 3; k++) {
+        q8.o[k] = _mm256_set1_ps(q->o[k]);
+        q8.inv[k] = _mm256_set1_ps(q->inv[k]);
+        q8.invf[k] = _mm256_set1_ps(q->invf[k]);
+    }
+    for (;;) {
+        if (cur >= 0) {
+            const node8 *n = &a->nodes8[cur];
+            float tn[8];
+            int mask = node8_test(n, &q8, q->nb, q->fb, vtmin8, _mm256_set1_ps(tmax), tn);
+            if (mask) {
+                int i0 = lowest_bit(mask);
+                mask &= mask - 1;
+                int32_t c0 = n->child[i0];
+                if (!mask) {
+                    cur = c0;
+                    continue;
+                }
+                prefetch_child8(a, c0);
+                if (any) {
+                    while (mask && sp < STACK_MAX) {
+                        int i = lowest_bit(mask);
+                        mask &= mask - 1;
+                        prefetch_child8(a, n->child[i]);
+                        st[sp] = n->child[i];
+                        sd[sp] = tn[i];
+                        sp++;
+                    }
+                    cur = c0;
+                    continue;
+                }
+                int32_t c[8];
+                float d[8];
+                int nc = 1;
+                c[0] = c0;
+                d[0] = tn[i0];
+                while (mask) {
+                    int i = lowest_bit(mask);
+                    mask &= mask - 1;
+                    prefetch_child8(a, n->child[i]);
+                    int j = nc++;
+                    while (j > 0 && d[j - 1] < tn[i]) {
+                        d[j] = d[j - 1];
+                        c[j] = c[j - 1];
+                        j--;
+                    }
+                    d[j] = tn[i];
+                    c[j] = n->child[i];
+                }
+                for (int i = 0; i < nc - 1 && sp < STACK_MAX; i++) {
+                    st[sp] = c[i];
+                    sd[sp] = d[i];
+                    sp++;
+                }
+                cur = c[nc - 1];
+                continue;
+            }
+        } else {
+            const tri4 *b = &a->blocks[~cur];
+            float t[4];
+            int mask = tri_test_sse(b, &sq, vtmin, _mm_set1_ps(tmax), t);
+            for (int i = 0; mask && i < 4; i++) {
+                if (!(mask & (1 << i)))
+                    continue;
+                mask &= ~(1 << i);
+                double td, u, v;
+                if (!refine(b, i, p, &td, &u, &v)) {
+                    td = t[i];
+                    u = v = 1.0 / 3.0;
+                }
+                if (!(td > p->tmin && td < p->tmax))
+                    continue;
+                h->prim = b->prim[i];
+                h->t = td;
+                h->u = u;
+                h->v = v;
+                found = 1;
+                if (any)
+                    return 1;
+                p->tmax = td;
+                tmax = lzb_round_up(td);
+            }
+        }
+        for (;;) {
+            if (sp == 0)
+                return found;
+            sp--;
+            if (sd[sp] <= tmax) {
+                cur = st[sp];
+                break;
+            }
+        }
+    }
+}
+#endif
+
 int lz_mesh_accel_intersect(const lz_mesh_accel *a, const lz_mesh *m, const lz_ray *r,
                             double tmin, double tmax, lz_hit *hit)
 {
@@ -761,8 +992,13 @@ int lz_mesh_accel_intersect(const lz_mesh_accel *a, const lz_mesh *m, const lz_r
     dray p;
     setup_dray(&p, &q, r, tmin, tmax);
     mhit h;
+#if LZ_BVH_AVX2
+    if (a->width == 8 ? !traverse8(a, &q, &p, 0, &h) : !traverse(a, &q, &p, 0, &h))
+        return 0;
+#else
     if (!traverse(a, &q, &p, 0, &h))
         return 0;
+#endif
     hit->t = h.t;
     hit->u = h.u;
     hit->v = h.v;
@@ -782,5 +1018,9 @@ int lz_mesh_accel_occluded(const lz_mesh_accel *a, const lz_mesh *m, const lz_ra
     dray p;
     setup_dray(&p, &q, r, tmin, tmax);
     mhit h;
+#if LZ_BVH_AVX2
+    if (a->width == 8)
+        return traverse8(a, &q, &p, 1, &h);
+#endif
     return traverse(a, &q, &p, 1, &h);
 }

@@ -240,10 +240,15 @@ static int watertight_misses(const lz_mesh *m, lz_vec3 from, int outside)
     return misses;
 }
 
+/* Runs fn with every kernel this build has: 8-wide AVX2 (on such CPUs), 4-wide SIMD, portable C. */
 static void both_kernels(void (*fn)(void))
 {
     lz_mesh_accel_force_portable(0);
+    lz_mesh_accel_force_width4(0);
     fn();
+    lz_mesh_accel_force_width4(1);
+    fn();
+    lz_mesh_accel_force_width4(0);
     if (lz_mesh_accel_has_simd()) {
         lz_mesh_accel_force_portable(1);
         fn();
@@ -471,6 +476,12 @@ TEST(bvh_mesh_deterministic_build)
     CHECK(h1 == lz_mesh_accel_hash(a1b));
     CHECK(h1 == lz_mesh_accel_hash(a2));
     CHECK(h1 == lz_mesh_accel_hash(a3));
+    lz_mesh_accel_force_width4(1);
+    lz_mesh_accel *b1 = lz_mesh_accel_build(&m, 1), *b2 = lz_mesh_accel_build(&m, 2);
+    lz_mesh_accel_force_width4(0);
+    CHECK(lz_mesh_accel_hash(b1) == lz_mesh_accel_hash(b2));
+    lz_mesh_accel_free(b1);
+    lz_mesh_accel_free(b2);
     lz_mesh_accel_stats st;
     lz_mesh_accel_get_stats(a1, &st);
     CHECK_EQ(st.tris, 30000);
@@ -480,6 +491,42 @@ TEST(bvh_mesh_deterministic_build)
     lz_mesh_accel_free(a1b);
     lz_mesh_accel_free(a2);
     lz_mesh_accel_free(a3);
+    mesh_release(&m);
+}
+
+TEST(bvh_mesh_kernels_agree_bit_for_bit)
+{
+    /* The portable and SIMD kernels do the same float operations: identical hits and t. */
+    rng_state = 8;
+    lz_mesh m;
+    random_soup(&m, 2000, 0.1);
+    lz_mesh_accel_force_width4(1);
+    lz_mesh_accel *a4 = lz_mesh_accel_build(&m, 1);
+    lz_mesh_accel_force_width4(0);
+    lz_mesh_accel *aw = lz_mesh_accel_build(&m, 1);
+    CHECK_EQ(lz_mesh_accel_width(a4), 4);
+    int bad = 0, hits = 0;
+    for (int i = 0; i < 3000; i++) {
+        lz_ray r = { v3(rnd_in(-2, 2), rnd_in(-2, 2), rnd_in(-2, 2)), rnd_dir() };
+        lz_hit h1, h2, h3;
+        lz_mesh_accel_force_portable(1);
+        int a = lz_mesh_accel_intersect(a4, &m, &r, 0, HUGE_VAL, &h1);
+        int oa = lz_mesh_accel_occluded(a4, &m, &r, 0, HUGE_VAL);
+        lz_mesh_accel_force_portable(0);
+        int b = lz_mesh_accel_intersect(a4, &m, &r, 0, HUGE_VAL, &h2);
+        int c = lz_mesh_accel_intersect(aw, &m, &r, 0, HUGE_VAL, &h3);
+        hits += a;
+        if (a != b || a != c || oa != a)
+            bad++;
+        else if (a && (h1.t != h2.t || h1.prim != h2.prim || h1.t != h3.t || h1.prim != h3.prim))
+            bad++;
+    }
+    if (!(hits > 100))
+        printf("hits %d\n", hits);
+    CHECK(hits > 100);
+    CHECK_EQ(bad, 0);
+    lz_mesh_accel_free(a4);
+    lz_mesh_accel_free(aw);
     mesh_release(&m);
 }
 

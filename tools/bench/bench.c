@@ -483,7 +483,7 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
     lz_mesh_accel_stats st;
     lz_mesh_accel_get_stats(acc, &st);
     printf("   luz tree: %u nodes, %u leaves (%.2f tris/leaf), depth %d; %s kernels\n", st.nodes, st.leaves,
-           st.avg_fill, st.depth, lz_mesh_accel_has_simd() ? "SSE2" : "portable C");
+           st.avg_fill, st.depth, lz_mesh_accel_width(acc) == 8 ? "8-wide AVX2 nodes, SSE leaves" : lz_mesh_accel_has_simd() ? "4-wide SSE2" : "4-wide portable C");
 
 #ifdef LZ_BENCH_EMBREE
     ebvh E[3];
