@@ -229,8 +229,9 @@ build/tools/mesh2pov: build/obj/tools/mesh2pov.o $(MESHIO_OBJ) build/libluz.a
 
 tools: build/tools/mesh2pov
 
-bench: build/tools/bench
+bench: build/tools/bench build/tools/mesh2pov build/luz build/tools/imgdiff
 	./build/tools/bench --models $(MODELS) $(BENCH_ARGS)
+	sh tools/bench/render.sh $(MODELS)
 
 -include build/obj/tools/bench/bench.d
 

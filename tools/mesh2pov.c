@@ -3,7 +3,7 @@
  * mesh2pov.c - writes an OBJ or PLY mesh as a POV-Ray `mesh2` include, so
  * POV-Ray can render the same mesh as luz for the cross-check (issue 4).
  *
- *   mesh2pov [-n Name] [-o out.inc] [--z-up] model.{obj,ply}
+ *   mesh2pov [-n Name] [-o out.inc] [--z-up] [--scene scene.pov] model.{obj,ply}
  *
  * The include declares `#declare Name = mesh2 { ... }` (default name: Mesh)
  * and, after it, Name_Min and Name_Max, the mesh's bounding box, for
@@ -13,7 +13,16 @@
  * of the same count, without normal_indices (POV-Ray then takes the face
  * indices; povray-semantics.md, mesh2); OBJ per-corner normals also get
  * normal_indices.  --z-up rotates (x,y,z) -> (x,z,-y), as for San Miguel.
+ *
+ * --scene also writes a scene that includes the mesh and frames it the way
+ * `luz model.ply` should (suggested to the lead): the camera looks at the
+ * box's centre from above and in front, direction (0.4, 0.5, -1), far enough
+ * for the bounding sphere to fill a 45-degree horizontal field of view;
+ * one white point light above, behind and to the right of the camera; a
+ * grey plane under the box; AA off.  All numbers are written out, so
+ * POV-Ray and luz read the same scene.
  */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -23,12 +32,12 @@
 
 static void usage(void)
 {
-    fprintf(stderr, "usage: mesh2pov [-n Name] [-o out.inc] [--z-up] model.obj|model.ply\n");
+    fprintf(stderr, "usage: mesh2pov [-n Name] [-o out.inc] [--z-up] [--scene scene.pov] model.obj|model.ply\n");
 }
 
 int main(int argc, char **argv)
 {
-    const char *in = NULL, *out = NULL, *name = "Mesh";
+    const char *in = NULL, *out = NULL, *name = "Mesh", *scene = NULL;
     int zup = 0;
     for (int i = 1; i < argc; i++) {
         if (strcmp(argv[i], "-n") == 0 && i + 1 < argc)
@@ -37,6 +46,8 @@ int main(int argc, char **argv)
             out = argv[++i];
         else if (strcmp(argv[i], "--z-up") == 0)
             zup = 1;
+        else if (strcmp(argv[i], "--scene") == 0 && i + 1 < argc)
+            scene = argv[++i];
         else if (argv[i][0] == '-' || in) {
             usage();
             return 2;
@@ -117,6 +128,35 @@ int main(int argc, char **argv)
     if (out)
         err |= fclose(f) != 0;
     lz_mesh_arrays_free(&m);
+    if (scene && !err) {
+        FILE *g = fopen(scene, "w");
+        if (!g) {
+            perror(scene);
+            return 1;
+        }
+        double c[3], r = 0;
+        for (int k = 0; k < 3; k++) {
+            c[k] = 0.5 * ((double)lo[k] + hi[k]);
+            r += 0.25 * ((double)hi[k] - lo[k]) * ((double)hi[k] - lo[k]);
+        }
+        r = sqrt(r);
+        const double dir[3] = { 0.4, 0.5, -1.0 };
+        double dl = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+        /* The bounding sphere within the vertical half-angle of a 45-degree 4:3 view. */
+        double half_v = atan(tan(22.5 * 3.14159265358979323846 / 180) * 0.75);
+        double dist = r / sin(half_v) * 1.05;
+        fprintf(g, "// framed by luz's mesh2pov for %s\n#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n",
+                in);
+        fprintf(g, "#include \"%s\"\n", out ? out : "mesh.inc");
+        fprintf(g, "camera { location <%.9g, %.9g, %.9g> look_at <%.9g, %.9g, %.9g> angle 45 }\n",
+                c[0] + dist * dir[0] / dl, c[1] + dist * dir[1] / dl, c[2] + dist * dir[2] / dl, c[0], c[1], c[2]);
+        fprintf(g, "light_source { <%.9g, %.9g, %.9g> color rgb 1 }\n", c[0] + 2 * dist, c[1] + 3 * dist,
+                c[2] - 1.5 * dist);
+        fprintf(g, "plane { y, %.9g pigment { rgb 0.6 } }\n", (double)lo[1]);
+        fprintf(g, "object { %s pigment { rgb <0.9, 0.8, 0.7> } finish { phong 0.3 } }\n", name);
+        err |= ferror(g);
+        err |= fclose(g) != 0;
+    }
     if (err) {
         fprintf(stderr, "mesh2pov: write error\n");
         return 1;

@@ -1,0 +1,53 @@
+#!/bin/sh
+# SPDX-License-Identifier: MIT
+#
+# render.sh - the rendering half of `make bench` (issue 4): the same mesh
+# scenes rendered by luz and by POV-Ray 3.7, whole-process wall time on 2
+# threads for both, and the two images compared with imgdiff.
+#
+# Each model of the models directory (skipped with a message when missing)
+# is written as a mesh2 include plus a framed scene by build/tools/mesh2pov
+# (640x480, one point light, a floor, AA off), so both renderers parse the
+# same mesh2 text.  POV-Ray's own parse and trace times come from its
+# statistics.  Usage: tools/bench/render.sh [MODELS_DIR]
+#
+# The machine may be shared: these are single runs, noisy; the ratio of the
+# two times taken back to back is the figure to look at.
+
+MODELS=${1:-../shared/models}
+ROOT=$(pwd)
+OUT=$ROOT/build/bench
+mkdir -p "$OUT"
+case $MODELS in /*) ;; *) MODELS=$ROOT/$MODELS ;; esac
+POVRAY=${POVRAY:-povray}
+
+now() { date +%s.%N; }
+elapsed() { echo "$1 $2" | awk '{ printf "%.2f", $2 - $1 }'; }
+
+printf '%-26s %9s %9s %9s %9s %7s  %s\n' "scene (640x480, 2 threads)" "luz s" "POV s" "POV parse" "POV trace" "POV/luz" "image difference"
+for spec in "bun_zipper Bunny" "dragon_vrip_res2 Dragon" "san-miguel-architecture SanMiguel --z-up"; do
+    set -- $spec
+    file=$1 name=$2 extra=$3
+    if [ ! -f "$MODELS/$file.ply" ]; then
+        echo "$file: $MODELS/$file.ply not found, skipped"
+        continue
+    fi
+    (cd "$OUT" && "$ROOT/build/tools/mesh2pov" -n "$name" $extra -o "$file.inc" --scene "$file.pov" "$MODELS/$file.ply") || continue
+    t0=$(now)
+    (cd "$OUT" && "$ROOT/build/luz" "$file.pov" -o "$file.luz.png" -W 640 -H 480 -A -t 2 >/dev/null 2>"$file.luz.log")
+    t1=$(now)
+    lt=$(elapsed "$t0" "$t1")
+    if command -v "$POVRAY" >/dev/null 2>&1; then
+        t0=$(now)
+        (cd "$OUT" && "$POVRAY" "+I$file.pov" "+O$file.pov.png" +W640 +H480 -A -D +WT2 >/dev/null 2>"$file.povray.log")
+        t1=$(now)
+        pt=$(elapsed "$t0" "$t1")
+        parse=$(sed -n 's/.*Parse Time:.*(\([0-9.]*\) seconds).*/\1/p' "$OUT/$file.povray.log" | head -1)
+        trace=$(sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' "$OUT/$file.povray.log" | head -1)
+        ratio=$(echo "$pt $lt" | awk '{ if ($2 > 0) printf "%.1f", $1 / $2; else print "-" }')
+        diff=$("$ROOT/build/tools/imgdiff" "$OUT/$file.luz.png" "$OUT/$file.pov.png" 2>&1 | sed 's/^.* [0-9]*x[0-9]* //')
+    else
+        pt=- parse=- trace=- ratio=- diff="(no povray)"
+    fi
+    printf '%-26s %9s %9s %9s %9s %7s  %s\n' "$file" "$lt" "$pt" "${parse:--}" "${trace:--}" "$ratio" "$diff"
+done
