@@ -7,6 +7,7 @@
  * the interior list, straight ior-1 continuation, thread-count determinism
  * and cancelling through the progress callback.  Scenes are built by hand.
  */
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -555,12 +556,16 @@ static int stop_at_first(void *user, int rows, int total)
     return 1;
 }
 
+static pthread_t caller;
+
 static int count_calls(void *user, int rows, int total)
 {
     int *n = user;
     n[0]++;
+    CHECK(rows >= n[1]); /* rows only grow */
     n[1] = rows;
-    (void)total;
+    CHECK_EQ(total, 96);
+    CHECK(pthread_equal(pthread_self(), caller)); /* only ever on the calling thread */
     return 0;
 }
 
@@ -572,7 +577,8 @@ TEST(trace_cancel_via_progress)
     p.width = 64;
     p.height = 96;
     float *px = calloc(3 * 64 * 96, sizeof(float));
-    for (int threads = 1; threads <= 2; threads++) {
+    caller = pthread_self();
+    for (int threads = 1; threads <= 3; threads++) {
         int calls = 0;
         p.threads = threads;
         p.progress = stop_at_first;
