@@ -80,7 +80,7 @@ typedef struct render_job {
     pthread_mutex_t mu;
     pthread_cond_t cv;
     int next;           /* next block to claim */
-    int *row_left;      /* blocks still to finish per block row */
+    int *row_left;      /* per image row: blocks that have not finished it yet */
     int rows_done;
     int active;         /* workers still running */
     int cancel;
@@ -139,9 +139,24 @@ static void supersample(lz_tracer *t, const render_job *j, int x, int y, fcol *c
     col->b = sb / n;
 }
 
-static int cancelled(render_job *j)
+static void report_locked(render_job *j);
+
+/*
+ * A block has finished image row y: when every block across has, the row
+ * counts as done and the progress callback hears of it (on the calling
+ * thread).  Returns non-zero when the render is being cancelled, so workers
+ * stop within one row of one block.
+ */
+static int row_finished(render_job *j, int y)
 {
     pthread_mutex_lock(&j->mu);
+    if (--j->row_left[y] == 0) {
+        j->rows_done++;
+        if (j->inline_mode)
+            report_locked(j);
+        else
+            pthread_cond_signal(&j->cv);
+    }
     int c = j->cancel;
     pthread_mutex_unlock(&j->mu);
     return c;
@@ -162,10 +177,10 @@ static void render_block(lz_tracer *t, render_job *j, int b)
     int y1 = y0 + BLOCK < j->p->height ? y0 + BLOCK : j->p->height;
     if (!j->p->antialias) {
         for (int y = y0; y < y1; y++) {
-            if (cancelled(j))
-                return;
             for (int x = x0; x < x1; x++)
                 put(j, x, y, sample(t, j, x, y));
+            if (row_finished(j, y))
+                return;
         }
         return;
     }
@@ -183,7 +198,7 @@ static void render_block(lz_tracer *t, render_job *j, int b)
     for (int x = x0; x < x1; x++)
         top[x - x0] = sample(t, j, x, y0 - 1.0);
     for (int y = y0; y < y1; y++) {
-        if (cancelled(j))
+        if (y > y0 && row_finished(j, y - 1))
             return;
         left[y - y0] = sample(t, j, x0 - 1.0, y);
         for (int x = x0; x < x1; x++) {
@@ -213,6 +228,7 @@ static void render_block(lz_tracer *t, render_job *j, int b)
     for (int y = y0; y < y1; y++)
         for (int x = x0; x < x1; x++)
             put(j, x, y, pix[(y - y0) * w + (x - x0)]);
+    row_finished(j, y1 - 1); /* the last row counts once its pixels are written */
 }
 
 /* Calls the progress callback if rows completed since the last call; caller holds mu. */
@@ -246,15 +262,6 @@ static void *worker(void *arg)
         pthread_mutex_unlock(&j->mu);
         render_block(&t, j, b);
         pthread_mutex_lock(&j->mu);
-        int row = b / j->bx;
-        if (--j->row_left[row] == 0) {
-            int h = j->p->height - row * BLOCK;
-            j->rows_done += h < BLOCK ? h : BLOCK;
-        }
-        if (j->inline_mode)
-            report_locked(j);
-        else
-            pthread_cond_signal(&j->cv);
     }
     j->active--;
     pthread_cond_signal(&j->cv);
@@ -296,10 +303,10 @@ luz_status lz_render(const lz_scene *s, const lz_render_params *p, float *rgb_ou
     j.bx = (p->width + BLOCK - 1) / BLOCK;
     j.by = (p->height + BLOCK - 1) / BLOCK;
     j.nblocks = j.bx * j.by;
-    j.row_left = malloc((size_t)j.by * sizeof *j.row_left);
+    j.row_left = malloc((size_t)p->height * sizeof *j.row_left);
     if (!j.row_left)
         return LUZ_ERR_NOMEM;
-    for (int i = 0; i < j.by; i++)
+    for (int i = 0; i < p->height; i++)
         j.row_left[i] = j.bx;
     if (pthread_mutex_init(&j.mu, NULL) != 0) {
         free(j.row_left);
