@@ -26,6 +26,7 @@ int lz_tracer_init(lz_tracer *t, const lz_scene *s)
     t->max_level = s->globals.max_trace_level;
     t->adc_bailout = s->globals.adc_bailout;
     t->ex = NULL;
+    t->depth = 0;
     return lz_shadow_ctx_init(&t->shadow, s);
 }
 
@@ -319,7 +320,7 @@ lz_rgb lz_trace_ray(lz_tracer *t, const lz_ray *r, const lz_ilist *il, int level
             ex = NULL; /* out of memory: trace on without recording this subtree */
     }
     lz_rgb col;
-    if (level >= t->max_level || weight < t->adc_bailout) {
+    if (level >= t->max_level || weight < t->adc_bailout || t->depth >= LZ_MAX_RAY_NESTING) {
         if (ex)
             ex->nodes[node].cut = level >= t->max_level ? LZ_EXC_MAX_LEVEL : LZ_EXC_BAILOUT;
         return rgb(0, 0, 0);
@@ -337,7 +338,9 @@ lz_rgb lz_trace_ray(lz_tracer *t, const lz_ray *r, const lz_ilist *il, int level
             ex->cur = node;
         else
             t->ex = NULL;
+        t->depth++;
         col = shade_hit(t, r, il, &h, child_level, weight, flags, node);
+        t->depth--;
         t->ex = saved;
         if (ex)
             ex->cur = parent;

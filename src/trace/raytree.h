@@ -43,7 +43,15 @@ typedef struct lz_tracer {
     double adc_bailout;   /* global_settings adc_bailout */
     lz_shadow_ctx shadow;
     struct lz_explain *ex; /* NULL unless --explain is recording */
+    int depth;            /* rays being traced now, straight continuations included */
 } lz_tracer;
+
+/*
+ * Straight ior-1 continuations use no trace level, so a ray through very many
+ * transparent surfaces would recurse without bound; past this many nested rays
+ * (far beyond any real scene: about 1 KiB of stack each) a ray returns black.
+ */
+#define LZ_MAX_RAY_NESTING 1024
 
 /* 0 on out of memory (the area-light scratch). */
 int lz_tracer_init(lz_tracer *t, const lz_scene *s);

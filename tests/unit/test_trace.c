@@ -462,6 +462,23 @@ TEST(trace_conserve_energy_and_filter)
     lz_scene_free(s);
 }
 
+TEST(trace_many_straight_crossings_bounded)
+{
+    /* 2000 transmit-1 spheres along the axis: 4000 straight continuations, no level used.
+     * The nesting cap returns black instead of overflowing the stack. */
+    lz_scene *s = lz_scene_new();
+    for (int i = 0; i < 2000; i++) {
+        lz_object *o = sphere(s, v3(0, 0, 5 + 3 * i), 1);
+        dark(o);
+        set_colour(o, 1, 1, 1, 0, 1);
+    }
+    lz_colour bg = {1, 1, 1, 0, 0};
+    s->globals.background = bg;
+    CHECK(lz_scene_commit(s, 1));
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, 0, 0);
+    lz_scene_free(s);
+}
+
 /* ---- rendering ---- */
 
 static lz_scene *render_scene(void)
