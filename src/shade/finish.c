@@ -80,14 +80,13 @@ lz_rgb lz_shade_highlight_colour(const lz_finish *f, double intensity, lz_rgb Lc
     return rgb_scale(Lc, intensity);
 }
 
-/*
- * luz-only chapter highlight models (issue 5): k_s times the model's term,
- * untinted like POV-Ray's.  V = -D is the direction to the eye.
- */
-static double chapter_highlight(const lz_finish *f, lz_vec3 D, lz_vec3 N, lz_vec3 L, double ndotl)
+double lz_shade_chapter_highlight(const lz_finish *f, lz_vec3 D, lz_vec3 N, lz_vec3 L,
+                                  double dist)
 {
     lz_vec3 V = v3_neg(D);
-    double c;
+    double ndotl = v3_dot(N, L), c;
+    if (!(f->ks > 0.0))
+        return 0.0;
     switch (f->specular_model) {
     case LZ_SPECULAR_PHONG: {
         lz_vec3 R = v3_sub(v3_scale(N, 2.0 * ndotl), L);
@@ -97,16 +96,22 @@ static double chapter_highlight(const lz_finish *f, lz_vec3 D, lz_vec3 N, lz_vec
     case LZ_SPECULAR_BLINN:
         c = v3_dot(N, v3_norm(v3_add(L, V)));
         break;
+    case LZ_SPECULAR_ROMNEY:
+        /* Not a power law: (N.L)^2 / d^4, so it falls off with the light's distance. */
+        if (!(dist > 0.0) || !(ndotl > 0.0))
+            return 0.0;
+        return f->ks * (ndotl * ndotl) / (dist * dist * dist * dist);
     default:
         return 0.0;
     }
-    if (!(c > 0.0) || !(f->ks > 0.0))
+    if (!(c > 0.0))
         return 0.0;
     return f->ks * pow(c, f->kn);
 }
 
 void lz_shade_light(const lz_finish *f, lz_rgb C, double att, lz_vec3 D, lz_vec3 N, lz_vec3 L,
-                    lz_rgb Lc, int fill, int backside, lz_rgb *diffuse, lz_rgb *highlight)
+                    double dist, lz_rgb Lc, int fill, int backside, lz_rgb *diffuse,
+                    lz_rgb *highlight)
 {
     double ndotl = v3_dot(N, L);
     *diffuse = rgb_scale(rgb_mul(C, Lc), lz_shade_diffuse(f, ndotl, att, backside));
@@ -114,7 +119,7 @@ void lz_shade_light(const lz_finish *f, lz_rgb C, double att, lz_vec3 D, lz_vec3
     if (fill || backside)
         return;
     if (f->specular_model != LZ_SPECULAR_POV) {
-        double i = chapter_highlight(f, D, N, L, ndotl);
+        double i = lz_shade_chapter_highlight(f, D, N, L, dist);
         if (i > 0.0)
             *highlight = rgb_scale(Lc, i);
         return;

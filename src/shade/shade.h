@@ -66,10 +66,20 @@ lz_rgb lz_shade_highlight_colour(const lz_finish *f, double intensity, lz_rgb Lc
  * light colour after attenuation and shadows.  fill: a shadowless light
  * (no highlights).  backside: lit from behind through `diffuse a, b`.
  * The luz-only chapter highlight models are used when f->specular_model
- * is not LZ_SPECULAR_POV.
+ * is not LZ_SPECULAR_POV; dist (the distance to the light) is used only by
+ * Romney's model.
  */
 void lz_shade_light(const lz_finish *f, lz_rgb C, double att, lz_vec3 D, lz_vec3 N, lz_vec3 L,
-                    lz_rgb Lc, int fill, int backside, lz_rgb *diffuse, lz_rgb *highlight);
+                    double dist, lz_rgb Lc, int fill, int backside, lz_rgb *diffuse,
+                    lz_rgb *highlight);
+
+/*
+ * luz-only chapter highlight term k_s * f_s (issue 5): Phong (R.V)^n with
+ * R = 2N(N.L) - L, Blinn (N.H)^n with H the unit bisector of L and V, Romney
+ * (N.L)^2/d^4 with d the distance to the light in scene units.  V = -D.
+ */
+double lz_shade_chapter_highlight(const lz_finish *f, lz_vec3 D, lz_vec3 N, lz_vec3 L,
+                                  double dist);
 
 /*
  * Reflectivity of a hit (section 2.2): *refl gets the colour that multiplies

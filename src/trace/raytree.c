@@ -27,6 +27,11 @@ int lz_tracer_init(lz_tracer *t, const lz_scene *s)
     t->adc_bailout = s->globals.adc_bailout;
     t->ex = NULL;
     t->depth = 0;
+    /* The chapter's k_a * sum of I_a,i rides on POV-Ray's ambient term; every light's
+     * ambient is 0 in POV-Ray scenes. */
+    t->ambient = s->globals.ambient_light;
+    for (size_t i = 0; i < s->nlights; i++)
+        t->ambient = rgb_add(t->ambient, s->lights[i].ambient);
     return lz_shadow_ctx_init(&t->shadow, s);
 }
 
@@ -185,7 +190,7 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
     if (lv > 0.0 && lv < 3.7 - 1e-9)
         att = 1.0 - (pc.f * rgb_max3(C) + pc.t); /* legacy scenes (section 2.1) */
 
-    lz_rgb res = lz_shade_ambient(f, C, att, s->globals.ambient_light);
+    lz_rgb res = lz_shade_ambient(f, C, att, t->ambient);
     if (ex) {
         lz_ex_node *e = &ex->nodes[node];
         e->hit = 1;
@@ -245,7 +250,7 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
         }
         if (fabs(lc.r) > LZ_EPSILON || fabs(lc.g) > LZ_EPSILON || fabs(lc.b) > LZ_EPSILON) {
             lz_rgb d, hl;
-            lz_shade_light(f, C, att, r->d, N, L, lc, l->shadowless, back, &d, &hl);
+            lz_shade_light(f, C, att, r->d, N, L, dist, lc, l->shadowless, back, &d, &hl);
             res = rgb_add(res, rgb_add(d, hl));
             if (el) {
                 el = &ex->lights[ex->nl - 1];

@@ -44,6 +44,7 @@ typedef struct lz_tracer {
     lz_shadow_ctx shadow;
     struct lz_explain *ex; /* NULL unless --explain is recording */
     int depth;            /* rays being traced now, straight continuations included */
+    lz_rgb ambient;       /* global ambient_light plus the lights' own ambient (issue 5) */
 } lz_tracer;
 
 /*

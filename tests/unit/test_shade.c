@@ -154,7 +154,7 @@ TEST(shade_highlights_untinted_unless_metallic)
     lz_vec3 D = v3(0, 0, 1), N = v3(0, 0, -1), L = v3(0.6, 0, -0.8);
     lz_rgb d, h;
     /* att 0.5 scales the diffuse but not the highlight. */
-    lz_shade_light(&f, C, 0.5, D, N, L, rgb(1, 1, 1), 0, 0, &d, &h);
+    lz_shade_light(&f, C, 0.5, D, N, L, 1.0, rgb(1, 1, 1), 0, 0, &d, &h);
     CHECK_NEAR(d.r, 1 * 0.6 * 0.8 * 0.5, 1e-15);
     CHECK_NEAR(d.g, 0.5 * 0.6 * 0.8 * 0.5, 1e-15);
     CHECK_NEAR(h.r, 0.8, 1e-15);
@@ -163,12 +163,12 @@ TEST(shade_highlights_untinted_unless_metallic)
     /* metallic 1: Lc*(1 + (1-F)(C-1)), F from N.L = 0.8. */
     f.metallic = 1;
     double F = lz_metallic_fresnel(0.8);
-    lz_shade_light(&f, C, 0.5, D, N, L, rgb(1, 1, 1), 0, 0, &d, &h);
+    lz_shade_light(&f, C, 0.5, D, N, L, 1.0, rgb(1, 1, 1), 0, 0, &d, &h);
     CHECK_NEAR(h.r, 0.8, 1e-15);
     CHECK_NEAR(h.g, 0.8 * (1 + (1 - F) * (0.5 - 1)), 1e-15);
     CHECK_NEAR(h.b, 0.8 * (1 + (1 - F) * (0.25 - 1)), 1e-15);
     /* A shadowless (fill) light gives no highlight at all. */
-    lz_shade_light(&f, C, 0.5, D, N, L, rgb(1, 1, 1), 1, 0, &d, &h);
+    lz_shade_light(&f, C, 0.5, D, N, L, 1.0, rgb(1, 1, 1), 1, 0, &d, &h);
     CHECK_NEAR(h.r + h.g + h.b, 0, 0);
     CHECK_NEAR(d.r, 0.6 * 0.8 * 0.5, 1e-15);
 }
@@ -258,7 +258,25 @@ TEST(shade_chapter_blinn_model)
     f.kn = 4;
     lz_rgb d, h;
     /* V = -D = -z, L = -z: H = N, term ks * 1. */
-    lz_shade_light(&f, rgb(1, 1, 1), 1, v3(0, 0, 1), v3(0, 0, -1), v3(0, 0, -1), rgb(1, 1, 1), 0,
+    lz_shade_light(&f, rgb(1, 1, 1), 1, v3(0, 0, 1), v3(0, 0, -1), v3(0, 0, -1), 1.0, rgb(1, 1, 1), 0,
                    0, &d, &h);
     CHECK_NEAR(h.r, 0.5, 1e-15);
+}
+
+TEST(shade_chapter_phong_and_romney)
+{
+    lz_finish f = fin();
+    f.ks = 0.5;
+    f.kn = 3;
+    f.specular_model = LZ_SPECULAR_PHONG;
+    /* N = -z, L = (0.6, 0, -0.8): R = 2N(N.L) - L = (-0.6, 0, -0.8); V = -z: R.V = 0.8. */
+    CHECK_NEAR(lz_shade_chapter_highlight(&f, v3(0, 0, 1), v3(0, 0, -1), v3(0.6, 0, -0.8), 1),
+               0.5 * pow(0.8, 3), 1e-15);
+    f.specular_model = LZ_SPECULAR_ROMNEY;
+    /* (N.L)^2 / d^4 = 0.64 / 16 at d = 2. */
+    CHECK_NEAR(lz_shade_chapter_highlight(&f, v3(0, 0, 1), v3(0, 0, -1), v3(0.6, 0, -0.8), 2),
+               0.5 * 0.64 / 16, 1e-15);
+    /* POV-Ray's model ignores k_s. */
+    f.specular_model = LZ_SPECULAR_POV;
+    CHECK_NEAR(lz_shade_chapter_highlight(&f, v3(0, 0, 1), v3(0, 0, -1), v3(0.6, 0, -0.8), 2), 0, 0);
 }

@@ -138,6 +138,23 @@ TEST(trace_local_ambient_diffuse)
     lz_scene_free(s);
 }
 
+TEST(trace_per_light_ambient)
+{
+    /* ambient_light <0.5,1,1> plus a light's own ambient 0.25: C * 0.1 * (0.75, 1.25, 1.25). */
+    lz_scene *s = lz_scene_new();
+    lz_object *o = sphere(s, v3(0, 0, 5), 1);
+    set_colour(o, 1, 1, 1, 0, 0);
+    o->texture->finish.diffuse = 0;
+    lz_light *l = point_light(s, v3(0, 0, 0));
+    l->ambient = rgb(0.25, 0.25, 0.25);
+    s->globals.ambient_light = rgb(0.5, 1, 1);
+    CHECK(lz_scene_commit(s, 1));
+    lz_rgb c = trace_from(s, v3(0, 0, 0), v3(0, 0, 1));
+    CHECK_NEAR(c.r, 0.075, 1e-12);
+    CHECK_NEAR(c.g, 0.125, 1e-12);
+    lz_scene_free(s);
+}
+
 TEST(trace_light_behind_surface_cut)
 {
     lz_scene *s = lz_scene_new();
