@@ -207,8 +207,8 @@ static void print_node(out *o, const lz_explain *ex, const lz_scene *s, int i)
     o->indent -= 4;
 }
 
-void lz_ex_print(const lz_explain *ex, const lz_scene *s, void (*write)(void *user, const char *text),
-                 void *user)
+void lz_ex_print(const lz_explain *ex, const lz_scene *s,
+                 void (*write)(void *user, const char *text), void *user)
 {
     out o;
     o.write = write;

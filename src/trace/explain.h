@@ -77,7 +77,7 @@ lz_ex_light *lz_ex_light_new(lz_explain *ex, int node);
 void lz_ex_free(lz_explain *ex);
 
 /* Prints the tree as indented text. */
-void lz_ex_print(const lz_explain *ex, const lz_scene *s, void (*write)(void *user, const char *text),
-                 void *user);
+void lz_ex_print(const lz_explain *ex, const lz_scene *s,
+                 void (*write)(void *user, const char *text), void *user);
 
 #endif

@@ -258,8 +258,8 @@ TEST(shade_chapter_blinn_model)
     f.kn = 4;
     lz_rgb d, h;
     /* V = -D = -z, L = -z: H = N, term ks * 1. */
-    lz_shade_light(&f, rgb(1, 1, 1), 1, v3(0, 0, 1), v3(0, 0, -1), v3(0, 0, -1), 1.0, rgb(1, 1, 1), 0,
-                   0, &d, &h);
+    lz_shade_light(&f, rgb(1, 1, 1), 1, v3(0, 0, 1), v3(0, 0, -1), v3(0, 0, -1), 1.0,
+                   rgb(1, 1, 1), 0, 0, &d, &h);
     CHECK_NEAR(h.r, 0.5, 1e-15);
 }
 
@@ -278,5 +278,6 @@ TEST(shade_chapter_phong_and_romney)
                0.5 * 0.64 / 16, 1e-15);
     /* POV-Ray's model ignores k_s. */
     f.specular_model = LZ_SPECULAR_POV;
-    CHECK_NEAR(lz_shade_chapter_highlight(&f, v3(0, 0, 1), v3(0, 0, -1), v3(0.6, 0, -0.8), 2), 0, 0);
+    CHECK_NEAR(lz_shade_chapter_highlight(&f, v3(0, 0, 1), v3(0, 0, -1), v3(0.6, 0, -0.8), 2), 0,
+               0);
 }
