@@ -7,6 +7,7 @@
  * the interior list, straight ior-1 continuation, thread-count determinism
  * and cancelling through the progress callback.  Scenes are built by hand.
  */
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -134,6 +135,23 @@ TEST(trace_local_ambient_diffuse)
     CHECK_NEAR(c.r, 0.7, 1e-12);
     CHECK_NEAR(c.g, 0.35, 1e-12);
     CHECK_NEAR(c.b, 0.175, 1e-12);
+    lz_scene_free(s);
+}
+
+TEST(trace_per_light_ambient)
+{
+    /* ambient_light <0.5,1,1> plus a light's own ambient 0.25: C * 0.1 * (0.75, 1.25, 1.25). */
+    lz_scene *s = lz_scene_new();
+    lz_object *o = sphere(s, v3(0, 0, 5), 1);
+    set_colour(o, 1, 1, 1, 0, 0);
+    o->texture->finish.diffuse = 0;
+    lz_light *l = point_light(s, v3(0, 0, 0));
+    l->ambient = rgb(0.25, 0.25, 0.25);
+    s->globals.ambient_light = rgb(0.5, 1, 1);
+    CHECK(lz_scene_commit(s, 1));
+    lz_rgb c = trace_from(s, v3(0, 0, 0), v3(0, 0, 1));
+    CHECK_NEAR(c.r, 0.075, 1e-12);
+    CHECK_NEAR(c.g, 0.125, 1e-12);
     lz_scene_free(s);
 }
 
@@ -461,6 +479,23 @@ TEST(trace_conserve_energy_and_filter)
     lz_scene_free(s);
 }
 
+TEST(trace_many_straight_crossings_bounded)
+{
+    /* 2000 transmit-1 spheres along the axis: 4000 straight continuations, no level used.
+     * The nesting cap returns black instead of overflowing the stack. */
+    lz_scene *s = lz_scene_new();
+    for (int i = 0; i < 2000; i++) {
+        lz_object *o = sphere(s, v3(0, 0, 5 + 3 * i), 1);
+        dark(o);
+        set_colour(o, 1, 1, 1, 0, 1);
+    }
+    lz_colour bg = {1, 1, 1, 0, 0};
+    s->globals.background = bg;
+    CHECK(lz_scene_commit(s, 1));
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, 0, 0);
+    lz_scene_free(s);
+}
+
 /* ---- rendering ---- */
 
 static lz_scene *render_scene(void)
@@ -555,12 +590,16 @@ static int stop_at_first(void *user, int rows, int total)
     return 1;
 }
 
+static pthread_t caller;
+
 static int count_calls(void *user, int rows, int total)
 {
     int *n = user;
     n[0]++;
+    CHECK(rows >= n[1]); /* rows only grow */
     n[1] = rows;
-    (void)total;
+    CHECK_EQ(total, 96);
+    CHECK(pthread_equal(pthread_self(), caller)); /* only ever on the calling thread */
     return 0;
 }
 
@@ -572,7 +611,8 @@ TEST(trace_cancel_via_progress)
     p.width = 64;
     p.height = 96;
     float *px = calloc(3 * 64 * 96, sizeof(float));
-    for (int threads = 1; threads <= 2; threads++) {
+    caller = pthread_self();
+    for (int threads = 1; threads <= 3; threads++) {
         int calls = 0;
         p.threads = threads;
         p.progress = stop_at_first;
