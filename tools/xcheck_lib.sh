@@ -58,10 +58,16 @@ xc_render_pov() {
     _dir=$(dirname "$_sc")
     rm -f "$_out"
     _t0=$(xc_now_ms)
-    # shellcheck disable=SC2086
-    "$POVRAY" +I"$_sc" +O"$_out" +W"$_w" +H"$_h" -A -D -GA +FP16 File_Gamma=1.0 +WT1 \
-        +L"$_dir" $_extra </dev/null >"$_log" 2>&1
-    _st=$?
+    # POV-Ray sometimes fails to start on a loaded machine ("Timed out waiting for worker
+    # thread startup"): try up to three times, but never again after a scene error.
+    for _try in 1 2 3; do
+        # shellcheck disable=SC2086
+        "$POVRAY" +I"$_sc" +O"$_out" +W"$_w" +H"$_h" -A -D -GA +FP16 File_Gamma=1.0 +WT1 \
+            +L"$_dir" $_extra </dev/null >"$_log" 2>&1
+        _st=$?
+        [ $_st -eq 0 ] && break
+        grep -q 'Timed out waiting for worker thread' "$_log" || break
+    done
     _t1=$(xc_now_ms)
     XC_MS=$((_t1 - _t0))
     if [ $_st -eq 0 ] && [ ! -s "$_out" ]; then
