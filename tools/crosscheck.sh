@@ -342,7 +342,20 @@ html=$OUT/index.html
     echo '</body></html>'
 } >"$html"
 
-echo "report: $html (total time $total)"
+# A plain-text table of the per-scene figures (for notes and CI logs).
+{
+    printf '%-24s %-4s %-8s %-7s %-8s %-10s %-10s %s\n' scene result size max over2 luz pov note
+    for n in $names; do
+        R_status=FAIL R_metrics= R_size=- R_pov_ms=- R_luz_ms=- R_note=
+        [ -f "$OUT/$n.res" ] && . "./$OUT/$n.res"
+        mx=$(printf '%s\n' "$R_metrics" | sed -n 's/.* max=\([0-9]*\) .*/\1/p')
+        o2=$(printf '%s\n' "$R_metrics" | sed -n 's/.* over2=\([0-9.]*%\).*/\1/p')
+        printf '%-24s %-4s %-8s %-7s %-8s %-10s %-10s %s\n' "$n" "$R_status" "$R_size" "${mx:--}" "${o2:--}" \
+            "$(xc_fmt_ms "$R_luz_ms")" "$(xc_fmt_ms "$R_pov_ms")" "$R_note"
+    done
+} >"$OUT/summary.txt"
+
+echo "report: $html (total time $total; table in $OUT/summary.txt)"
 [ -n "$failnames" ] && echo "failed:$failnames"
 [ "$mode" = refs ] && echo "(compared against committed references, not a live POV-Ray)"
 echo "$passed passed, $failed failed"
