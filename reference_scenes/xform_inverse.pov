@@ -8,8 +8,10 @@ global_settings { assumed_gamma 1.0 max_trace_level 8 }
 camera { location <0, 1.5, -4.5> look_at <0, 1, 0> right x*image_width/image_height }
 background { rgb <0.3, 0.4, 0.6> }
 light_source { <-3, 6, -5>, rgb 1 }
-plane { y, -0.01 inverse pigment { checker rgb 0.9 rgb <0.2, 0.2, 0.4> scale 0.5 } }
-plane { -z, -3.01 pigment { checker rgb <0.9, 0.5, 0.2> rgb 0.9 } }
+// The inverse floor plane is plain and the wall a finite box: far grazing hits on an
+// infinite checker plane are unstable in POV-Ray (see README.md).
+plane { y, -0.01 inverse pigment { rgb <0.5, 0.55, 0.7> } }
+box { <-15, -0.01, 3.01>, <15, 15, 3.5> pigment { checker rgb <0.9, 0.5, 0.2> rgb 0.9 } }
 sphere { <-1, 1, 0>, 0.9
   pigment { rgbf <1, 1, 1, 1> }
   finish { ambient 0 diffuse 0 reflection { 0.1, 1 fresnel on } }
