@@ -273,9 +273,43 @@ LUZ_API int luz_image_height(const luz_image *image);
 LUZ_API float *luz_image_pixels(luz_image *image);
 LUZ_API const char *luz_image_last_error(const luz_image *image);
 
+/*
+ * Extra layers an image can carry beside its colour (computed by luz_render
+ * when asked for in luz_render_options.layers, written as named layers of
+ * an EXR file), all from the primary ray through each pixel centre.
+ */
+typedef enum luz_layer {
+    LUZ_LAYER_DEPTH,       /* 1 channel: distance along the primary ray; +inf on a miss */
+    LUZ_LAYER_NORMAL,      /* 3: world-space unit normal facing the viewer; 0 on a miss */
+    LUZ_LAYER_ALBEDO,      /* 3: the pigment colour at the first hit */
+    LUZ_LAYER_ILLUMINANCE, /* 3: sum of I_i * f_at,i * cos(theta_i) there, shadows included */
+    LUZ_LAYER_OBJECT,      /* 1: the object id + 1; 0 on a miss */
+    LUZ_LAYER_COUNT
+} luz_layer;
+
+/* The layer's name ("depth", "normal", ...), or NULL. */
+LUZ_API const char *luz_layer_name(luz_layer layer);
+/*
+ * The pixels of a layer (row-major from the top, *channels floats a pixel),
+ * or NULL if the last render did not compute it.  Borrowed from the image.
+ */
+LUZ_API const float *luz_image_layer(const luz_image *image, luz_layer layer, int *channels);
+
+typedef enum luz_exr_compression {
+    LUZ_EXR_ZIP,  /* the default */
+    LUZ_EXR_PIZ,
+    LUZ_EXR_NONE,
+    LUZ_EXR_COMPRESSION_COUNT
+} luz_exr_compression;
+
 typedef struct luz_write_options {
-    int bits;   /* 0 (default): the format's own (8 for PNG/PPM); 8 or 16 for PNG and PPM */
-    int linear; /* 1: write linear values (POV-Ray's File_Gamma=1.0); 0: sRGB */
+    int bits;   /* 0 (default): the format's own (8 for PNG/PPM, half for EXR);
+                   8 or 16 for PNG and PPM; 16 (half) or 32 (float) for EXR */
+    int linear; /* 1: write linear values (POV-Ray's File_Gamma=1.0); 0: sRGB.  PFM and
+                   EXR are always linear and unclamped */
+    luz_exr_compression exr_compression; /* default zip */
+    unsigned exr_layers; /* layers to write into an EXR file (bits 1u << LUZ_LAYER_...);
+                            each must have been computed by the render */
 } luz_write_options;
 
 LUZ_API void luz_write_options_init(luz_write_options *opt);
@@ -309,6 +343,7 @@ typedef struct luz_render_options {
     int jitter;          /* default 1 when AA is on; luz's own reproducible jitter */
     luz_progress_fn progress;
     void *progress_user;
+    unsigned layers;     /* extra layers to compute: bits (1u << LUZ_LAYER_...); default 0 */
 } luz_render_options;
 
 LUZ_API void luz_render_options_init(luz_render_options *opt);
@@ -344,6 +379,47 @@ LUZ_API luz_status luz_scene_trace(luz_scene *scene, luz_vec3 origin, luz_vec3 d
 typedef void (*luz_text_fn)(void *user, const char *text);
 LUZ_API luz_status luz_scene_explain_pixel(luz_scene *scene, const luz_render_options *opt,
                                            int x, int y, luz_text_fn write, void *user);
+
+/* ------------------------------------------------------------------------ */
+/* Optional features: OpenGL previews and OpenEXR                           */
+
+/*
+ * 1 if this build has the optional feature: "openexr" (.exr output),
+ * "osmesa" (luz_render_preview_gl), "glfw" (luz_window_run); else 0.
+ */
+LUZ_API int luz_has_feature(const char *name);
+
+/*
+ * Rasterises the committed scene with OpenGL's fixed-function pipeline
+ * through OSMesa, offscreen: POV-Ray's camera as a projection, lights as GL
+ * lights, finishes as GL materials, Gouraud shading.  Shadows, reflection
+ * and refraction are absent by nature.  The image is resized to the
+ * options' size.  LUZ_ERR_UNSUPPORTED in a build without OSMesa (the
+ * message names the Debian package).
+ */
+LUZ_API luz_status luz_render_preview_gl(luz_scene *scene, const luz_render_options *opt,
+                                         luz_image *image);
+
+typedef struct luz_window_options {
+    luz_render_options render; /* size (also the window's), threads, anti-aliasing */
+    const char *title;         /* default "luz" */
+    const char *save_path;     /* the S key writes the image here; NULL: S does nothing */
+    int save_bits;             /* as luz_write_options */
+    int save_linear;
+    const char *watch_path;    /* non-NULL: re-render when this scene file changes */
+    const luz_parse_options *watch_parse; /* options for re-loading it */
+} luz_window_options;
+
+LUZ_API void luz_window_options_init(luz_window_options *opt);
+
+/*
+ * Opens a window showing the ray-traced image filling in progressively
+ * (progress in the title bar).  Keys: R re-render, S save, Q/Esc quit;
+ * dragging orbits the camera around its look_at point (GL preview while
+ * dragging, ray tracing again on release).  Returns when the window is
+ * closed.  LUZ_ERR_UNSUPPORTED without GLFW or without a display.
+ */
+LUZ_API luz_status luz_window_run(luz_scene *scene, const luz_window_options *opt);
 
 #ifdef __cplusplus
 }
