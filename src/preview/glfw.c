@@ -229,6 +229,8 @@ typedef struct ui {
     int want_render, want_save, quit;
     GLuint tex;
     unsigned char *bytes;
+    unsigned char *raw;     /* the GL preview as read back, bottom row first */
+    unsigned char lut[256]; /* linear 8-bit code -> displayed code */
     char msg[256];
 } ui;
 
@@ -381,6 +383,38 @@ static void read_frame(ui *u, unsigned char *out, int w, int h)
     free(row);
 }
 
+/*
+ * The GL preview while dragging: drawn, read back and shown through the same
+ * texture and encoding as the ray-traced image, so the brightness does not
+ * jump between the two (GL draws linear values; the image is shown sRGB).
+ * capture (tests) receives the raw GL drawing, top row first.
+ */
+static void show_preview(ui *u, int fw, int fh, unsigned char *capture)
+{
+    tracer *t = &u->tr;
+    lz_gl_draw_scene(&u->gl, u->scene, &u->cam, fw, fh, NULL, 0);
+    if (fw != t->w || fh != t->h)
+        return; /* shown as drawn */
+    u->gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+    u->gl.ReadPixels(0, 0, t->w, t->h, GL_RGB, GL_UNSIGNED_BYTE, u->raw);
+    size_t row = (size_t)t->w * 3;
+    for (int y = 0; y < t->h; y++) {
+        const unsigned char *src = u->raw + (size_t)(t->h - 1 - y) * row;
+        unsigned char *dst = u->bytes + (size_t)y * row;
+        if (capture)
+            memcpy(capture + (size_t)y * row, src, row);
+        for (size_t i = 0; i < row; i++)
+            dst[i] = u->lut[src[i]];
+    }
+    u->gl.BindTexture(GL_TEXTURE_2D, u->tex);
+    u->gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    u->gl.TexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, t->w, t->h, GL_RGB, GL_UNSIGNED_BYTE, u->bytes);
+    draw_image(u, fw, fh);
+    pthread_mutex_lock(&t->mu);
+    t->dirty = 1; /* the texture holds the preview now */
+    pthread_mutex_unlock(&t->mu);
+}
+
 static luz_status fail(char *err, size_t errsize, luz_status st, const char *msg)
 {
     if (err && errsize)
@@ -469,7 +503,10 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *opts, char
     t->tmp = o->antialias ? calloc(npx * 3, sizeof *t->tmp) : NULL;
     t->level = malloc(npx);
     u->bytes = malloc(npx * 3);
-    if (!t->img || !t->level || !u->bytes || (o->antialias && !t->tmp)) {
+    u->raw = malloc(npx * 3);
+    for (int i = 0; i < 256; i++)
+        u->lut[i] = (unsigned char)lz_encode_channel(i / 255.0, 8, o->display_linear);
+    if (!t->img || !t->level || !u->bytes || !u->raw || (o->antialias && !t->tmp)) {
         st = fail(err, errsize, LUZ_ERR_NOMEM, "out of memory");
         goto done;
     }
@@ -548,12 +585,9 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *opts, char
         int fw, fh;
         glfwGetFramebufferSize(u->win, &fw, &fh);
         if (u->dragging) {
-            lz_gl_draw_scene(&u->gl, u->scene, &u->cam, fw, fh, NULL, 0);
-            if (o->test_drag) {
-                if (o->capture_gl && fw == t->w && fh == t->h)
-                    read_frame(u, o->capture_gl, t->w, t->h);
+            show_preview(u, fw, fh, o->test_drag ? o->capture_gl : NULL);
+            if (o->test_drag)
                 drag_end(u);
-            }
         } else {
             pthread_mutex_lock(&t->mu);
             int complete = t->complete && !t->dirty;
@@ -584,6 +618,7 @@ done:
     free(t->tmp);
     free(t->level);
     free(u->bytes);
+    free(u->raw);
     free(u);
     return st;
 }

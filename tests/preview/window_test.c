@@ -11,6 +11,9 @@
  *     they must agree within 2/255 on all but 0.5% of the pixels.
  * Prints "skipped: ..." and "0 passed, 0 failed" when this build has no
  * GLFW or no display can be opened.  Ends with "N passed, N failed".
+ * With an argument DIR, also writes DIR/window.png (the window after the
+ * render) and DIR/window-drag.png (the GL preview while dragging), e.g. for
+ * the README.
  */
 #include <math.h>
 #include <stdio.h>
@@ -108,8 +111,26 @@ static int compare_shown(const unsigned char *shown, luz_scene *sc, int w, int h
     return diff == 0 && distinct > 100; /* and the image is not blank */
 }
 
-int main(void)
+/* RGB bytes (as shown) -> a PNG, through the float writer: code/255 written linear is the same code. */
+static void save_shot(const char *dir, const char *name, const unsigned char *b, int w, int h)
 {
+    if (!dir)
+        return;
+    char path[1024], err[256];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    float *f = malloc(sizeof(float) * (size_t)w * h * 3);
+    if (!f)
+        return;
+    for (int i = 0; i < w * h * 3; i++)
+        f[i] = b[i] / 255.0f;
+    if (lz_image_write(f, w, h, path, 8, 1, err, sizeof err) != LUZ_OK)
+        fprintf(stderr, "%s\n", err);
+    free(f);
+}
+
+int main(int argc, char **argv)
+{
+    const char *shots = argc > 1 ? argv[1] : NULL;
     enum { W = 160, H = 120 };
     char msg[512];
     if (!lz_preview_have_window()) {
@@ -136,6 +157,7 @@ int main(void)
     result("window_opens_and_finishes", st == LUZ_OK, st == LUZ_OK ? "" : msg);
 
     /* The shown image against luz_render's, as the PNG writer encodes it. */
+    save_shot(shots, "window.png", shown, W, H);
     int ok = compare_shown(shown, sc, W, H, msg, sizeof msg);
     result("window_shows_the_ray_traced_image", ok, ok ? "" : msg);
 
@@ -208,6 +230,7 @@ int main(void)
     o.test_drag_dy = -25;
     st = lz_preview_window(s, &o, msg, sizeof msg);
     lz_camera cam = lz_preview_orbit(&s->camera, o.look_at, 0.4, -0.25);
+    save_shot(shots, "window-drag.png", glwin, W, H);
     if (lz_preview_have_osmesa()) {
         float *off = malloc(sizeof(float) * W * H * 3);
         char err[256];

@@ -431,6 +431,36 @@ TEST(preview_spot_fade_light)
     luz_scene_destroy(s);
 }
 
+/* A point light 4 above the floor with fade_distance 2, fade_power 1: 2/(1+4/2) = 2/3 -> 0.1 + 0.6*2/3 = 0.5. */
+TEST(preview_point_light_linear_fade)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    int mat;
+    luz_scene *s = scene_with(1, 1, 1, 0.1, 0.6, &mat);
+    luz_camera_desc cd;
+    luz_camera_desc_init(&cd);
+    cd.location = vec(0, 15, 3.5);
+    cd.look_at = vec(0, -1, 3.5);
+    cd.has_look_at = 1;
+    cd.sky = vec(0, 0, 1);
+    cd.right = vec(1, 0, 0);
+    luz_scene_set_camera(s, &cd);
+    luz_scene_add_plane(s, vec(0, 1, 0), -1, mat, NULL);
+    luz_light_desc l;
+    luz_light_desc_init(&l);
+    l.position = vec(0, 3, 3.5);
+    l.fade_distance = 2;
+    l.fade_power = 1;
+    luz_scene_add_light(s, &l, NULL);
+    float *px = preview(s, 101, 101);
+    CHECK(px != NULL);
+    if (px)
+        CHECK_NEAR(pix(px, 101, 50, 50)[0], 0.5, 1e-4);
+    free(px);
+    luz_scene_destroy(s);
+}
+
 /*
  * A checker floor (y = -1, light straight above: N.L = 1, so each square is
  * colour*(0.1 + 0.6)) seen at an angle: every pixel whose ray hits the
