@@ -45,6 +45,29 @@ static int end_frame(pz *P, const pz_tok *t)
     return 1;
 }
 
+/*
+ * One macro argument.  A bare identifier is passed by reference, as in
+ * POV-Ray: #declare of the parameter inside the macro also changes the
+ * caller's identifier (which need not exist yet: output parameters).
+ */
+static pz_value macro_arg(pz *P, pz_sym **ref)
+{
+    const pz_tok *t = pz_peek(P);
+    if (t->type == TK_IDENT) {
+        pz_tok id = *pz_next(P);
+        int next = pz_peek(P)->type;
+        if (next == ',' || next == ')') {
+            pz_sym *s = pz_lookup(P, id.s, id.len);
+            if (!s)
+                s = pz_define(P, id.s, id.len, 1); /* undefined until the macro declares it */
+            *ref = s;
+            return s->val;
+        }
+        pz_push_token(P, &id);
+    }
+    return pz_rvalue(P);
+}
+
 void pz_call_macro(pz *P, const pz_tok *name, pz_macro *m);
 
 /*
@@ -66,13 +89,19 @@ static void fetch(pz *P, pz_tok *t)
                     continue;
                 return;
             }
-            if (t->type == TK_IDENT && !P->no_expand) {
-                pz_sym *s = pz_lookup(P, t->s, t->len);
-                if (s && s->val.type == PV_MACRO) {
-                    pz_tok name = *t;
-                    pz_call_macro(P, &name, s->val.ptr);
-                    continue;
-                }
+        }
+        /*
+         * A macro name starts a call, except while a directive's own condition
+         * is read (hold_frame): peeking past "#if (A)" must not call a macro
+         * that begins the branch.  The name then comes back from the
+         * pushback and is called when the grammar really reads it.
+         */
+        if (t->type == TK_IDENT && !P->no_expand && P->hold_frame != P->nframes) {
+            pz_sym *s = pz_lookup(P, t->s, t->len);
+            if (s && s->val.type == PV_MACRO) {
+                pz_tok name = *t;
+                pz_call_macro(P, &name, s->val.ptr);
+                continue;
             }
         }
         if (t->type == TK_DIRECTIVE && P->hold_frame != P->nframes) {
@@ -529,13 +558,17 @@ static void dir_macro(pz *P, const pz_tok *d)
 void pz_call_macro(pz *P, const pz_tok *name, pz_macro *m)
 {
     pz_value args[32];
+    pz_sym *refs[32];
     int n = 0;
     pz_expect(P, '(', "to call the macro");
     if (!pz_accept(P, ')')) {
         for (;;) {
-            pz_value v = pz_rvalue(P);
-            if (n < 32)
+            pz_sym *ref = NULL;
+            pz_value v = macro_arg(P, &ref);
+            if (n < 32) {
                 args[n] = v;
+                refs[n] = ref;
+            }
             n++;
             const pz_tok *t = pz_next(P);
             if (t->type == ')')
@@ -555,6 +588,7 @@ void pz_call_macro(pz *P, const pz_tok *name, pz_macro *m)
     for (int i = 0; i < n; i++) {
         pz_sym *s = pz_define(P, m->params[i], m->paramlens[i], 1);
         s->val = args[i];
+        s->ref = refs[i];
     }
     pz_push_frame(P, m->src, m->body, m->line, m->line_start, FR_MACRO);
     P->frames[P->nframes - 1].scope_base = P->nscopes - 1;
@@ -640,6 +674,14 @@ static void dir_declare(pz *P, const pz_tok *d, int local)
     P->no_expand = 1;
     pz_tok name = *pz_next(P);
     P->no_expand = 0;
+    if (name.type == TK_KW && name.kw == KW_deprecated) {
+        /* #declare deprecated [once] "message" Name = ...: luz does not warn on use */
+        pz_accept_kw(P, KW_once);
+        pz_string(P);
+        P->no_expand = 1;
+        name = *pz_next(P);
+        P->no_expand = 0;
+    }
     if (name.type == TK_KW) {
         pz_fatal_at(P, &name, "'%.*s' is a keyword and cannot be declared", name.len, name.s);
     } else if (name.type != TK_IDENT) {
@@ -674,6 +716,13 @@ static void dir_declare(pz *P, const pz_tok *d, int local)
     P->hold_frame = frame;
     pz_accept(P, ';');
     P->hold_frame = save;
+    if (!slot && !local) {
+        pz_sym *s = pz_lookup(P, name.s, name.len);
+        if (s && s->ref) { /* a by-reference macro parameter (see macro_arg) */
+            s->val = v;
+            slot = &s->ref->val;
+        }
+    }
     if (!slot) {
         pz_sym *s = pz_define(P, name.s, name.len, local);
         slot = &s->val;
@@ -749,8 +798,9 @@ static void dir_include(pz *P, const pz_tok *d)
 
 static void dir_message(pz *P, const pz_tok *d)
 {
-    char *msg = pz_string(P);
-    size_t n = strlen(msg);
+    const char *text = pz_string(P);
+    size_t n = strlen(text);
+    char *msg = pz_strndup(P, text, n);
     while (n && (msg[n - 1] == '\n' || msg[n - 1] == '\r'))
         msg[--n] = '\0';
     if (d->kw == KW_debug)

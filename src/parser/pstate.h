@@ -19,6 +19,7 @@
 
 #include <setjmp.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "parser/keywords.h"
 #include "parser/parser.h"
@@ -117,6 +118,7 @@ typedef struct pz_sym {
     const char *name;
     int len;
     pz_value val;
+    struct pz_sym *ref; /* macro parameter passed as a bare identifier: the caller's */
 } pz_sym;
 
 #define PZ_SCOPE_BUCKETS 128
@@ -134,6 +136,7 @@ typedef struct pz_src {
     size_t len;
     const char *name; /* interned in the scene */
     char *dir;        /* folder of the file, "" for none */
+    int mapped;       /* text is an mmap of the file */
 } pz_src;
 
 typedef enum pz_fkind { FR_FILE, FR_MACRO } pz_fkind;
@@ -200,6 +203,8 @@ typedef struct pz {
     int depth;         /* grammar recursion depth, against stack overflow */
 
     double version;
+    uint32_t *streams;  /* seed() / rand() streams */
+    int nstreams, capstreams;
     int camera_seen;
     kw_table kwt;
 } pz;
@@ -249,7 +254,6 @@ int pz_skip_to(pz *P, const pz_tok *opened, const char *what, int stop_at_else);
 /* Fast path for mesh2 lists: parses "<n, n, n>" of plain number literals straight
  * from the buffer; returns the count of components read (0: not that simple). */
 int pz_fast_vector(pz *P, double *out, int maxn);
-int pz_fast_number(pz *P, double *out);
 int pz_fast_comma(pz *P);
 
 /* ---- directive.c: the token stream the grammar reads ---- */
@@ -266,10 +270,14 @@ void pz_close(pz *P, const pz_tok *open, const char *what);
 /* Skips a balanced { ... } block after an unsupported keyword (the '{' is next). */
 void pz_skip_block(pz *P);
 void pz_unsupported(pz *P, const pz_tok *t);
-void pz_finish_checks(pz *P);
 
 /* ---- expr.c ---- */
 double pz_float(pz *P);
+double pz_float_component(pz *P);
+/* After an identifier token: its value, array indices included; NULL if unknown. */
+const pz_value *pz_ident_lookup(pz *P, const pz_tok *name);
+/* Type of an identifier's value as the grammar sees it (arrays: their first element's). */
+pz_vtype pz_ident_type(pz *P, const pz_tok *name);
 lz_vec3 pz_vector(pz *P);            /* floats promote to <f,f,f> */
 void pz_vector_n(pz *P, double *v, int n);
 lz_colour pz_colour(pz *P);          /* with optional color/colour keyword */
@@ -279,7 +287,6 @@ char *pz_string(pz *P);
 int pz_starts_float(pz *P);          /* next token can start a numeric expression */
 int pz_starts_colour(pz *P);
 lz_colour pz_colour_of(const pz_value *v);
-int pz_float_int(pz *P, const pz_tok *t, double f);
 
 /* ---- texture.c ---- */
 void pz_parse_pigment_body(pz *P, lz_pigment *pg);

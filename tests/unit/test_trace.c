@@ -176,6 +176,26 @@ TEST(trace_shadow_on_floor_and_shadowless)
     lz_scene_free(s);
 }
 
+TEST(trace_opacity_scaling_and_legacy_version)
+{
+    /* rgbft <0.8, 0.4, 0.2, 0.3, 0.2> with ambient 1 only: local = C * att at the entry and
+     * again at the exit seen through fil = C*f + t (ior 1, straight on; background 0).
+     * att = 1 - f - t = 0.5; before 3.7: 1 - (f*max(C) + t). */
+    lz_scene *s = lz_scene_new();
+    lz_object *o = sphere(s, v3(0, 0, 5), 1);
+    dark(o);
+    o->texture->finish.ambient = rgb(1, 1, 1);
+    set_colour(o, 0.8, 0.4, 0.2, 0.3, 0.2);
+    CHECK(lz_scene_commit(s, 1));
+    lz_rgb c = trace_from(s, v3(0, 0, 0), v3(0, 0, 1));
+    CHECK_NEAR(c.r, 0.8 * 0.5 * (1 + (0.8 * 0.3 + 0.2)), 1e-12);
+    CHECK_NEAR(c.g, 0.4 * 0.5 * (1 + (0.4 * 0.3 + 0.2)), 1e-12);
+    s->globals.language_version = 3.6;
+    c = trace_from(s, v3(0, 0, 0), v3(0, 0, 1));
+    CHECK_NEAR(c.r, 0.8 * (1 - (0.3 * 0.8 + 0.2)) * (1 + (0.8 * 0.3 + 0.2)), 1e-12);
+    lz_scene_free(s);
+}
+
 /* ---- reflection, max_trace_level, adc_bailout ---- */
 
 static lz_scene *mirror_scene(double refl)
@@ -286,6 +306,35 @@ TEST(trace_relative_ior_bug_planes_first)
     lz_camera_interiors(s, v3(0, 0, 0), &il);
     CHECK(il.v[0] == s->objects[0]->interior); /* scene order below 3 objects */
     CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, 1.04, 1e-12);
+    lz_scene_free(s);
+}
+
+TEST(trace_relative_ior_single_and_nested)
+{
+    /* Camera inside only the sphere: list [sphere], n = 1/1.5, F = 0.04 head-on: 1 + 0.04. */
+    lz_scene *s = lz_scene_new();
+    lz_object *o = sphere(s, v3(0, 0, 0), 10);
+    dark(o);
+    set_colour(o, 1, 1, 1, 0, 0);
+    o->texture->finish.emission = rgb(1, 1, 1);
+    o->texture->finish.refl_fresnel = 1;
+    o->texture->finish.refl_max = rgb(1, 1, 1);
+    o->interior->ior = 1.5;
+    CHECK(lz_scene_commit(s, 1));
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, 1.04, 1e-12);
+    lz_scene_free(s);
+    /* Camera inside a plane of ior 1.2, sphere (ior 1.5) not in the list: n = 1.5/1.2,
+     * head-on F = ((n-1)/(n+1))^2; the reflected ray sees the background 1. */
+    s = mirror_scene(0);
+    o = s->objects[0];
+    o->texture->finish.refl_fresnel = 1;
+    o->texture->finish.refl_max = rgb(1, 1, 1);
+    o->interior->ior = 1.5;
+    lz_object *pl = plane(s, v3(0, 0, 1), 10);
+    pl->interior->ior = 1.2;
+    CHECK(lz_scene_commit(s, 1));
+    double n = 1.5 / 1.2, F = ((n - 1) / (n + 1)) * ((n - 1) / (n + 1));
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, F, 1e-12);
     lz_scene_free(s);
 }
 
@@ -450,14 +499,14 @@ static float *render(lz_scene *s, int threads, int aa, int jitter)
 {
     lz_render_params p;
     memset(&p, 0, sizeof p);
-    p.width = 37;
-    p.height = 29;
+    p.width = 64;
+    p.height = 70;
     p.threads = threads;
     p.antialias = aa;
     p.aa_threshold = 0.1;
     p.aa_depth = 3;
     p.jitter = jitter;
-    float *px = malloc(sizeof(float) * 3 * 37 * 29);
+    float *px = malloc(sizeof(float) * 3 * 64 * 70);
     CHECK(lz_render(s, &p, px) == LUZ_OK);
     return px;
 }
@@ -466,17 +515,17 @@ TEST(trace_thread_count_determinism)
 {
     lz_scene *s = render_scene();
     float *a = render(s, 1, 0, 0), *b = render(s, 3, 0, 0);
-    CHECK(memcmp(a, b, sizeof(float) * 3 * 37 * 29) == 0);
+    CHECK(memcmp(a, b, sizeof(float) * 3 * 64 * 70) == 0);
     free(b);
     /* Not all black: something was traced. */
     double sum = 0;
-    for (int i = 0; i < 3 * 37 * 29; i++)
+    for (int i = 0; i < 3 * 64 * 70; i++)
         sum += a[i];
     CHECK(sum > 10);
     free(a);
     a = render(s, 1, 1, 1);
     b = render(s, 3, 1, 1);
-    CHECK(memcmp(a, b, sizeof(float) * 3 * 37 * 29) == 0);
+    CHECK(memcmp(a, b, sizeof(float) * 3 * 64 * 70) == 0);
     free(a);
     free(b);
     lz_scene_free(s);
@@ -488,7 +537,7 @@ TEST(trace_aa_without_jitter_is_exact_average)
     lz_scene *s = render_scene();
     float *plain = render(s, 1, 0, 0), *aa = render(s, 2, 1, 0);
     int changed = 0;
-    for (int i = 0; i < 3 * 37 * 29; i++)
+    for (int i = 0; i < 3 * 64 * 70; i++)
         changed += plain[i] != aa[i];
     CHECK(changed > 0);
     /* The top-left background pixel has background all around: unchanged. */
