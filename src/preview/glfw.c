@@ -241,18 +241,21 @@ static void on_glfw_error(int code, const char *desc)
     snprintf(glfw_error, sizeof glfw_error, "GLFW error %d: %s", code, desc ? desc : "");
 }
 
-static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
+static void press(ui *u, int key)
 {
-    ui *u = glfwGetWindowUserPointer(w);
-    (void)scancode, (void)mods;
-    if (action != GLFW_PRESS)
-        return;
     if (key == GLFW_KEY_Q || key == GLFW_KEY_ESCAPE)
         u->quit = 1;
     else if (key == GLFW_KEY_R)
         u->want_render = 1;
     else if (key == GLFW_KEY_S)
         u->want_save = 1;
+}
+
+static void on_key(GLFWwindow *w, int key, int scancode, int action, int mods)
+{
+    (void)scancode, (void)mods;
+    if (action == GLFW_PRESS)
+        press(glfwGetWindowUserPointer(w), key);
 }
 
 /*
@@ -553,6 +556,7 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *opts, char
         tracer_start(t, u->scene, &u->cam);
     double last_watch = glfwGetTime() - 1; /* first poll at once */
     int shown_complete = 0;
+    size_t nkeys = 0;
     while (!glfwWindowShouldClose(u->win) && !u->quit) {
         glfwWaitEventsTimeout(0.05);
         if (o->watch && glfwGetTime() - last_watch > 0.25) {
@@ -598,8 +602,14 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *opts, char
                 shown_complete = 1;
                 if (o->capture && fw == t->w && fh == t->h)
                     read_frame(u, o->capture, t->w, t->h);
-                if (o->exit_when_done)
+                if (o->test_keys && o->test_keys[nkeys]) {
+                    char k = o->test_keys[nkeys++]; /* scripted key, one per finished render */
+                    press(u, k == 'R' ? GLFW_KEY_R : k == 'S' ? GLFW_KEY_S : GLFW_KEY_Q);
+                    if (k == 'S') /* a save does not re-render: take the next key now */
+                        shown_complete = 0;
+                } else if (o->exit_when_done) {
                     u->quit = 1;
+                }
             }
         }
         set_title(u);

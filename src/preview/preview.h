@@ -87,6 +87,7 @@ typedef struct lz_window_opts {
     int exit_when_done;      /* close once the first render is complete and shown */
     unsigned char *capture;  /* if not NULL: receives w*h*3 bytes of the final frame (glReadPixels, top row first) */
     unsigned char *capture_gl; /* if not NULL: receives the GL preview as GL drew it in the window (w*h*3 bytes, linear) */
+    const char *test_keys;   /* keys pressed one per finished render, e.g. "RS" (R, S, Q) */
     int test_drag;           /* 1: script a drag by (test_drag_dx, test_drag_dy) pixels at start */
     double test_drag_dx, test_drag_dy; /* (capture_gl then gets the frame drawn while dragging) */
 } lz_window_opts;

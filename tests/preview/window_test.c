@@ -89,6 +89,20 @@ static int watch(void *user, const lz_scene **scene, char *msg, size_t msgsize)
     return 0;
 }
 
+/* S: keeps a copy of what the window saves. */
+static float *saved;
+static int nsaves;
+static int on_save(void *user, const float *rgb, int w, int h, char *msg, size_t msgsize)
+{
+    (void)user, (void)msg, (void)msgsize;
+    free(saved);
+    saved = malloc(sizeof(float) * (size_t)w * h * 3);
+    if (saved)
+        memcpy(saved, rgb, sizeof(float) * (size_t)w * h * 3);
+    nsaves++;
+    return 0;
+}
+
 static int compare_shown(const unsigned char *shown, luz_scene *sc, int w, int h, char *msg,
                          size_t msgsize)
 {
@@ -260,6 +274,39 @@ int main(int argc, char **argv)
         result("window_release_ray_traces_the_orbit", st == LUZ_OK && diff == 0, diff ? msg : "");
         free(rt);
     }
+    /*
+     * Keys R then S (scripted, one per finished render) and anti-aliasing:
+     * the save callback gets the anti-aliased image of the second render,
+     * equal to luz_render's with the same settings.
+     */
+    lz_window_opts_init(&o);
+    o.width = W;
+    o.height = H;
+    o.threads = 2;
+    o.antialias = 1;
+    o.exit_when_done = 1;
+    o.test_keys = "RS";
+    o.save = on_save;
+    st = lz_preview_window(s, &o, msg, sizeof msg);
+    {
+        luz_render_options ro;
+        luz_render_options_init(&ro);
+        ro.width = W;
+        ro.height = H;
+        ro.threads = 1;
+        ro.antialias = 1;
+        luz_image *img = luz_image_create(W, H);
+        luz_render(sc, &ro, img);
+        const float *rt = luz_image_pixels(img);
+        int diff = 0;
+        for (int i = 0; saved && i < W * H * 3; i++)
+            diff += saved[i] != rt[i];
+        snprintf(msg, sizeof msg, "saves: %d, %d values differ from luz_render with AA", nsaves, diff);
+        result("window_keys_rerender_and_save_antialiased", st == LUZ_OK && nsaves == 1 && saved && diff == 0,
+               msg);
+        luz_image_destroy(img);
+    }
+    free(saved);
     free(shown);
     free(glwin);
     luz_scene_destroy(sc);
