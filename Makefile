@@ -299,9 +299,7 @@ build/libluz.a build/libluz.so: $(LZ_PREVIEW_OBJ)
 build/test/libluz-san.a: $(LZ_PREVIEW_TOBJ)
 build/test/unit: $(LZ_PREVIEW_TOBJ) $(LZ_PREVIEW_TEST_OBJ)
 build/test/registry.c: $(LZ_PREVIEW_TEST_SRC)
-# Those links end with "$^ -lm"; the libraries ride on the compiler flags
-# (private: not inherited by the objects).  Lead: "$^ -lm $(LZ_LIBS)" there is cleaner.
-build/test/unit build/test/luz: private TEST_CFLAGS += $(LZ_PREVIEW_LIBS)
+# (Their links end with $(LZ_LIBS), which now holds the preview's libraries.)
 
 # Rebuild the preview objects when the detected configuration changes.
 LZ_PREVIEW_CFG := osmesa=$(LZ_HAVE_OSMESA) glfw=$(LZ_HAVE_GLFW)
