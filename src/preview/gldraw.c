@@ -5,7 +5,7 @@
  * shown while orbiting in `luz --window` (GLFW).
  *
  * How POV-Ray's scene maps onto GL (what cannot be mapped is absent by
- * nature of a rasteriser: shadows, reflection, refraction, transparency):
+ * nature of a rasteriser: shadows, reflection, refraction):
  *   - Camera (povray-semantics.md section 1): the image plane spans exactly
  *     `right` and `up` at `direction`.  The modelview is a rigid map into an
  *     orthonormal eye frame (mirrored for POV-Ray's left-handed default), so
@@ -42,6 +42,11 @@
  *     has eight lights; further ones are dropped with a note.
  *   - Lighting is per vertex in eye space and the lit colour is clamped to
  *     [0,1] before interpolation (Gouraud), unlike luz's per-pixel shading.
+ *   - filter/transmit (sections 2.3, 3): drawn after the opaque objects, far
+ *     to near, back faces then front faces, each as dst = dst*fil + local
+ *     with fil = C*f + t (a multiplying pass, then an adding one), which is
+ *     POV-Ray's result for ior 1.  Refraction (ior != 1) does not bend the
+ *     view: what is behind is seen straight through.
  */
 #if LUZ_HAVE_OSMESA || LUZ_HAVE_GLFW
 
@@ -49,6 +54,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "math/xform.h"
@@ -169,6 +175,8 @@ typedef struct drawer {
     int last_idx;   /* checker colour last given to GL */
     const lz_finish *fin;
     GLuint tex_name; /* the 3D texture of checker pigments */
+    int pass;        /* 0 lit (opaque), 1 multiply by fil, 2 lit and added (transparent) */
+    int face;        /* 0 every triangle; -1 / 1 only those seen from the back / front */
 } drawer;
 
 static void set_colour_material(drawer *d, const lz_colour *c)
@@ -233,6 +241,8 @@ static void begin_object(drawer *d, const lz_object *o)
     d->checker = d->pig->kind == LZ_PIGMENT_CHECKER;
     d->last_idx = -1;
     d->tex3d = 0;
+    if (d->pass == 1)
+        return; /* unlit: glColor per triangle in tri_world */
     set_colour_material(d, &d->pig->colour[0]);
     set_specular(d, &d->pig->colour[0]);
     if (d->checker && d->gl->TexImage3D) {
@@ -288,6 +298,20 @@ static void tri_world(drawer *d, const lz_vec3 p[3], const lz_vec3 n[3])
     if (v3_dot(fn, ns) < 0)
         fn = v3_neg(fn);
     double side = v3_dot(fn, v3_sub(d->eye, p[0])) < 0 ? -1.0 : 1.0;
+    if (d->face && side != d->face)
+        return;
+    if (d->pass == 1) { /* the filter pass: colour fil = C*f + t (section 3) */
+        int idx = 0;
+        if (d->checker)
+            idx = checker_index(d->pig,
+                                v3_scale(v3_add(p[0], v3_add(p[1], p[2])), 1.0 / 3.0));
+        const lz_colour *c = &d->pig->colour[idx];
+        d->gl->Color3f((GLfloat)(c->r * c->f + c->t), (GLfloat)(c->g * c->f + c->t),
+                       (GLfloat)(c->b * c->f + c->t));
+        for (int i = 0; i < 3; i++)
+            d->gl->Vertex3d(p[i].x, p[i].y, p[i].z);
+        return;
+    }
     if (d->checker && !d->tex3d) {
         lz_vec3 c = v3_scale(v3_add(p[0], v3_add(p[1], p[2])), 1.0 / 3.0);
         int idx = checker_index(d->pig, c);
@@ -630,6 +654,72 @@ static void set_light(const lz_gl *gl, int i, const lz_light *l, char *note, siz
     gl->Lightf(L, GL_QUADRATIC_ATTENUATION, (GLfloat)c2);
 }
 
+static int is_transparent(const lz_object *o)
+{
+    const lz_pigment *p = &o->texture->pigment;
+    int n = p->kind == LZ_PIGMENT_CHECKER ? 2 : 1;
+    for (int i = 0; i < n; i++)
+        if (p->colour[i].f != 0 || p->colour[i].t != 0)
+            return 1;
+    return 0;
+}
+
+typedef struct depth_key {
+    double dist;
+    const lz_object *o;
+} depth_key;
+
+static int farther_first(const void *a, const void *b)
+{
+    double da = ((const depth_key *)a)->dist, db = ((const depth_key *)b)->dist;
+    return da > db ? -1 : da < db ? 1 : 0;
+}
+
+/* Transparent objects far to near; back faces, then front faces; multiply, then add. */
+static int draw_transparent(drawer *d, const lz_scene *s, double scale)
+{
+    const lz_gl *gl = d->gl;
+    size_t n = 0;
+    depth_key *keys = malloc(s->nobjects * sizeof *keys);
+    if (!keys)
+        return 0;
+    for (size_t i = 0; i < s->nobjects; i++) {
+        const lz_object *o = s->objects[i];
+        if ((o->flags & LZ_OBJ_NO_IMAGE) || !is_transparent(o))
+            continue;
+        keys[n].o = o;
+        if (lz_bbox_is_bounded(o->bounds)) {
+            lz_vec3 c = v3_scale(v3_add(o->bounds.lo, o->bounds.hi), 0.5);
+            keys[n].dist = v3_len(v3_sub(c, d->eye));
+        } else {
+            keys[n].dist = HUGE_VAL; /* planes: behind everything bounded */
+        }
+        n++;
+    }
+    qsort(keys, n, sizeof *keys, farther_first);
+    gl->DepthMask(GL_FALSE);
+    gl->Enable(GL_BLEND);
+    for (size_t i = 0; i < n; i++) {
+        for (int face = -1; face <= 1; face += 2) {
+            d->face = face;
+            d->pass = 1;
+            gl->Disable(GL_LIGHTING);
+            gl->BlendFunc(GL_ZERO, GL_SRC_COLOR);
+            draw_object(d, keys[i].o, scale);
+            d->pass = 2;
+            gl->Enable(GL_LIGHTING);
+            gl->BlendFunc(GL_ONE, GL_ONE);
+            draw_object(d, keys[i].o, scale);
+        }
+    }
+    d->face = 0;
+    d->pass = 0;
+    gl->Disable(GL_BLEND);
+    gl->DepthMask(GL_TRUE);
+    free(keys);
+    return 1;
+}
+
 static double bbox_dist(const lz_bbox *b, lz_vec3 p, double *farthest)
 {
     double dx = fmax(fmax(b->lo.x - p.x, 0), p.x - b->hi.x);
@@ -689,6 +779,7 @@ int lz_gl_draw_scene(const lz_gl *gl, const lz_scene *s, const lz_camera *cam, i
     gl->DepthMask(GL_TRUE);
     gl->Clear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     gl->Disable(GL_TEXTURE_2D);
+    gl->Disable(GL_BLEND);
     gl->Enable(GL_DEPTH_TEST);
     gl->DepthFunc(GL_LESS);
     gl->Enable(GL_LIGHTING);
@@ -718,12 +809,18 @@ int lz_gl_draw_scene(const lz_gl *gl, const lz_scene *s, const lz_camera *cam, i
         snprintf(note, notesize, "GL has 8 lights: %zu of the scene's %zu are not drawn",
                  s->nlights - 8, s->nlights);
 
+    size_t ntrans = 0;
     for (size_t i = 0; i < s->nobjects; i++) {
         const lz_object *o = s->objects[i];
         if (o->flags & LZ_OBJ_NO_IMAGE)
             continue;
-        draw_object(&d, o, scale);
+        if (is_transparent(o))
+            ntrans++;
+        else
+            draw_object(&d, o, scale);
     }
+    if (ntrans && !draw_transparent(&d, s, scale))
+        return 0;
     if (d.tex_name)
         gl->DeleteTextures(1, &d.tex_name);
     gl->Disable(GL_LIGHTING);

@@ -62,7 +62,8 @@
                             GLenum, const GLvoid *))                                   \
     X(void, TexParameteri, (GLenum, GLenum, GLint))                                    \
     X(void, TexEnvi, (GLenum, GLenum, GLint))                                          \
-    X(void, TexCoord3d, (GLdouble, GLdouble, GLdouble))
+    X(void, TexCoord3d, (GLdouble, GLdouble, GLdouble))                                \
+    X(void, BlendFunc, (GLenum, GLenum))
 
 typedef struct lz_gl {
 #define LZ_GL_FIELD(ret, name, args) ret(APIENTRY *name) args;

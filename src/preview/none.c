@@ -14,12 +14,13 @@ const char lz_preview_help[] =
     "offscreen) instead of ray tracing it: POV-Ray's camera, lights (point,\n"
     "parallel, spotlight, fade) and finishes (ambient, diffuse, one Blinn-Phong\n"
     "highlight) lit per vertex with Gouraud shading (flat mesh faces flat).\n"
-    "Shadows, reflection, refraction and transparency are absent by nature of a\n"
-    "rasteriser; brilliance is ignored, phong is approximated by a Blinn highlight,\n"
-    "GL's 8 lights and its clamping to 1 per vertex apply.\n"
+    "Shadows, reflection and refraction are absent by nature of a rasteriser\n"
+    "(filter and transmit are drawn, but seen straight through, as with ior 1);\n"
+    "brilliance is ignored, phong is approximated by a Blinn highlight, GL's 8\n"
+    "lights and its clamping to 1 per vertex apply.\n"
     "--window shows the ray-traced image filling in coarse to fine; drag to orbit\n"
     "the camera around look_at (GL preview while dragging), R re-renders, S saves,\n"
-    "Q or Esc quits; --watch re-renders when the scene files change.\n";
+    "Q or Esc quits; --watch re-renders when the scene file changes.\n";
 
 void lz_window_opts_init(lz_window_opts *o)
 {

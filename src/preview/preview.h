@@ -9,8 +9,9 @@
  *     ray-traced image filling in coarse to fine, with the GL preview drawn
  *     while the camera is orbited with the mouse.
  * What GL draws is POV-Ray's local model with Gouraud shading only: the
- * preview has no shadows, no reflection and no refraction (they need rays),
- * and lights, finishes and the camera are mapped as gldraw.c explains.
+ * preview has no shadows, no reflection and no refraction (they need rays;
+ * filter/transmit are seen straight through), and lights, finishes and the
+ * camera are mapped as gldraw.c explains.
  *
  * Only the files of src/preview include GL, OSMesa or GLFW headers.  A build without
  * a library keeps these functions; they then return LUZ_ERR_UNSUPPORTED with

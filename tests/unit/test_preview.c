@@ -556,7 +556,17 @@ static void judge(int with_floor)
             }
         }
     int mat;
-    luz_scene *s = scene_with(0.9, 0.5, 0.2, 0.1, 0.6, &mat);
+    luz_scene *s = luz_scene_create();
+    {
+        luz_material_desc m;
+        luz_material_desc_init(&m);
+        m.color = (luz_color){0.9, 0.5, 0.2};
+        if (with_floor == 2) { /* see-through: fil = C*f + t, ior 1 */
+            m.filter = 0.3;
+            m.transmit = 0.4;
+        }
+        luz_scene_add_material(s, &m, &mat);
+    }
     luz_globals_desc g;
     luz_globals_desc_init(&g);
     g.background.r = 0.05;
@@ -568,7 +578,15 @@ static void judge(int with_floor)
     cd.right = vec(4.0 / 3, 0, 0);
     luz_scene_set_camera(s, &cd);
     CHECK_EQ(luz_scene_add_mesh(s, v, (size_t)nv, t, (size_t)nt, NULL, mat, NULL), LUZ_OK);
-    if (with_floor) {
+    if (with_floor == 2) {
+        luz_light_desc l;
+        luz_light_desc_init(&l);
+        l.kind = LUZ_LIGHT_PARALLEL;
+        l.position = vec(-100, 120, -80);
+        l.point_at = vec(0, 0, 0);
+        l.shadowless = 1; /* else the front faces would filter the light on the back ones */
+        luz_scene_add_light(s, &l, NULL);
+    } else if (with_floor) {
         luz_material_desc m;
         luz_material_desc_init(&m);
         m.checker = 1;
@@ -614,7 +632,7 @@ static void judge(int with_floor)
             double d = 0;
             for (int k = 0; k < 3; k++)
                 d = fmax(d, fabs((double)gl[3 * i + k] - rt[3 * i + k]));
-            covered += fabs(rt[3 * i + 2] - 0.3) > 1e-6;
+            covered += fabs(rt[3 * i] - 0.05) > 1e-6 || fabs(rt[3 * i + 2] - 0.3) > 1e-6;
             if (d > 1e-4) {
                 differ++;
                 if (getenv("LZ_PREVIEW_VERBOSE"))
@@ -625,7 +643,8 @@ static void judge(int with_floor)
             maxd = fmax(maxd, d);
         }
         fprintf(stderr, "    measured%s: %d of %d covered pixels differ by more than 1e-4 (max %.3g)\n",
-                with_floor ? " (with floor)" : "", differ, covered, maxd);
+                with_floor == 2 ? " (see-through)" : with_floor ? " (with floor)" : "", differ,
+                covered, maxd);
         CHECK(covered > 1000);
         CHECK(differ <= covered / 200);
     }
@@ -753,4 +772,18 @@ TEST(preview_save_file_writes_the_image)
     remove(path);
     lz_save_target bad = {"/nonexistent-dir/x.png", 8, 0};
     CHECK(lz_save_file(&bad, rgb, 2, 1, msg, sizeof msg) != 0);
+}
+
+/*
+ * A see-through flat mesh (filter 0.3, transmit 0.4, ior 1): POV-Ray gives
+ * local_front + fil*(local_back + fil*background) along each ray (section
+ * 2.3); GL draws back faces then front faces as dst*fil + local.
+ * Measured: 9 of 3176 covered pixels differ: the 4 silhouette pixels above
+ * and 5 whose centre lies on an edge between two back faces (a different
+ * face behind, so a different colour seen through).
+ */
+TEST(preview_matches_tracer_see_through_mesh)
+{
+    if (lz_preview_have_osmesa())
+        judge(2);
 }
