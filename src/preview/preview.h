@@ -9,8 +9,9 @@
  *     ray-traced image filling in coarse to fine, with the GL preview drawn
  *     while the camera is orbited with the mouse.
  * What GL draws is POV-Ray's local model with Gouraud shading only: the
- * preview has no shadows, no reflection and no refraction (they need rays),
- * and lights, finishes and the camera are mapped as gldraw.c explains.
+ * preview has no shadows, no reflection and no refraction (they need rays;
+ * filter/transmit are seen straight through), and lights, finishes and the
+ * camera are mapped as gldraw.c explains.
  *
  * Only the files of src/preview include GL, OSMesa or GLFW headers.  A build without
  * a library keeps these functions; they then return LUZ_ERR_UNSUPPORTED with
@@ -86,7 +87,8 @@ typedef struct lz_window_opts {
     /* For tests and scripted use. */
     int exit_when_done;      /* close once the first render is complete and shown */
     unsigned char *capture;  /* if not NULL: receives w*h*3 bytes of the final frame (glReadPixels, top row first) */
-    unsigned char *capture_gl; /* if not NULL: receives the GL preview drawn in the window (w*h*3 bytes) */
+    unsigned char *capture_gl; /* if not NULL: receives the GL preview as GL drew it in the window (w*h*3 bytes, linear) */
+    const char *test_keys;   /* keys pressed one per finished render, e.g. "RS" (R, S, Q) */
     int test_drag;           /* 1: script a drag by (test_drag_dx, test_drag_dy) pixels at start */
     double test_drag_dx, test_drag_dy; /* (capture_gl then gets the frame drawn while dragging) */
 } lz_window_opts;

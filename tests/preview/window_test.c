@@ -11,6 +11,9 @@
  *     they must agree within 2/255 on all but 0.5% of the pixels.
  * Prints "skipped: ..." and "0 passed, 0 failed" when this build has no
  * GLFW or no display can be opened.  Ends with "N passed, N failed".
+ * With an argument DIR, also writes DIR/window.png (the window after the
+ * render) and DIR/window-drag.png (the GL preview while dragging), e.g. for
+ * the README.
  */
 #include <math.h>
 #include <stdio.h>
@@ -86,6 +89,20 @@ static int watch(void *user, const lz_scene **scene, char *msg, size_t msgsize)
     return 0;
 }
 
+/* S: keeps a copy of what the window saves. */
+static float *saved;
+static int nsaves;
+static int on_save(void *user, const float *rgb, int w, int h, char *msg, size_t msgsize)
+{
+    (void)user, (void)msg, (void)msgsize;
+    free(saved);
+    saved = malloc(sizeof(float) * (size_t)w * h * 3);
+    if (saved)
+        memcpy(saved, rgb, sizeof(float) * (size_t)w * h * 3);
+    nsaves++;
+    return 0;
+}
+
 static int compare_shown(const unsigned char *shown, luz_scene *sc, int w, int h, char *msg,
                          size_t msgsize)
 {
@@ -108,8 +125,26 @@ static int compare_shown(const unsigned char *shown, luz_scene *sc, int w, int h
     return diff == 0 && distinct > 100; /* and the image is not blank */
 }
 
-int main(void)
+/* RGB bytes (as shown) -> a PNG, through the float writer: code/255 written linear is the same code. */
+static void save_shot(const char *dir, const char *name, const unsigned char *b, int w, int h)
 {
+    if (!dir)
+        return;
+    char path[1024], err[256];
+    snprintf(path, sizeof path, "%s/%s", dir, name);
+    float *f = malloc(sizeof(float) * (size_t)w * h * 3);
+    if (!f)
+        return;
+    for (int i = 0; i < w * h * 3; i++)
+        f[i] = b[i] / 255.0f;
+    if (lz_image_write(f, w, h, path, 8, 1, err, sizeof err) != LUZ_OK)
+        fprintf(stderr, "%s\n", err);
+    free(f);
+}
+
+int main(int argc, char **argv)
+{
+    const char *shots = argc > 1 ? argv[1] : NULL;
     enum { W = 160, H = 120 };
     char msg[512];
     if (!lz_preview_have_window()) {
@@ -136,6 +171,7 @@ int main(void)
     result("window_opens_and_finishes", st == LUZ_OK, st == LUZ_OK ? "" : msg);
 
     /* The shown image against luz_render's, as the PNG writer encodes it. */
+    save_shot(shots, "window.png", shown, W, H);
     int ok = compare_shown(shown, sc, W, H, msg, sizeof msg);
     result("window_shows_the_ray_traced_image", ok, ok ? "" : msg);
 
@@ -208,6 +244,7 @@ int main(void)
     o.test_drag_dy = -25;
     st = lz_preview_window(s, &o, msg, sizeof msg);
     lz_camera cam = lz_preview_orbit(&s->camera, o.look_at, 0.4, -0.25);
+    save_shot(shots, "window-drag.png", glwin, W, H);
     if (lz_preview_have_osmesa()) {
         float *off = malloc(sizeof(float) * W * H * 3);
         char err[256];
@@ -237,6 +274,39 @@ int main(void)
         result("window_release_ray_traces_the_orbit", st == LUZ_OK && diff == 0, diff ? msg : "");
         free(rt);
     }
+    /*
+     * Keys R then S (scripted, one per finished render) and anti-aliasing:
+     * the save callback gets the anti-aliased image of the second render,
+     * equal to luz_render's with the same settings.
+     */
+    lz_window_opts_init(&o);
+    o.width = W;
+    o.height = H;
+    o.threads = 2;
+    o.antialias = 1;
+    o.exit_when_done = 1;
+    o.test_keys = "RS";
+    o.save = on_save;
+    st = lz_preview_window(s, &o, msg, sizeof msg);
+    {
+        luz_render_options ro;
+        luz_render_options_init(&ro);
+        ro.width = W;
+        ro.height = H;
+        ro.threads = 1;
+        ro.antialias = 1;
+        luz_image *img = luz_image_create(W, H);
+        luz_render(sc, &ro, img);
+        const float *rt = luz_image_pixels(img);
+        int diff = 0;
+        for (int i = 0; saved && i < W * H * 3; i++)
+            diff += saved[i] != rt[i];
+        snprintf(msg, sizeof msg, "saves: %d, %d values differ from luz_render with AA", nsaves, diff);
+        result("window_keys_rerender_and_save_antialiased", st == LUZ_OK && nsaves == 1 && saved && diff == 0,
+               msg);
+        luz_image_destroy(img);
+    }
+    free(saved);
     free(shown);
     free(glwin);
     luz_scene_destroy(sc);
