@@ -56,6 +56,7 @@ include src/shade/module.mk
 include src/light/module.mk
 include src/trace/module.mk
 include src/image/module.mk
+include src/meshio/module.mk
 include src/api/module.mk
 include tests/tests.mk
 

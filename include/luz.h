@@ -208,6 +208,22 @@ LUZ_API luz_status luz_scene_add_mesh(luz_scene *scene, const float *vertices,
                                       int *id);
 
 /*
+ * Adds a triangle mesh read from a Wavefront OBJ or PLY file (ascii or
+ * binary; told apart by content).  Errors ("file:line: error: ...") go to
+ * the diagnostics and luz_scene_last_error.  *id receives the object id.
+ */
+LUZ_API luz_status luz_scene_add_mesh_file(luz_scene *scene, const char *path, int material,
+                                           int *id);
+
+/*
+ * Loads a mesh file into an empty scene and frames it: a camera looking at
+ * the model from the front-left-above so it fills the view for an image of
+ * the given aspect (width / height), a key light, a fill light and a
+ * checker floor under the model.  For `luz model.ply`.
+ */
+LUZ_API luz_status luz_scene_load_mesh_framed(luz_scene *scene, const char *path, double aspect);
+
+/*
  * An affine transform in POV-Ray's form: p' = p * M, M given by its 12
  * values as in the `matrix` keyword (rows m00 m01 m02, m10.., m20.., and the
  * translation m30 m31 m32).

@@ -533,6 +533,40 @@ luz_status luz_scene_add_mesh(luz_scene *sc, const float *v, size_t nv, const ui
     return add_object(sc, &o, material, id, "luz_scene_add_mesh");
 }
 
+struct lz_diag_list *lz_api_diags(luz_scene *sc) { return &sc->diags; }
+
+luz_status lz_api_fail_diag(luz_scene *sc, luz_status st, const char *what)
+{
+    for (size_t i = 0; i < sc->diags.count; i++) {
+        if (sc->diags.items[i].severity == LUZ_SEVERITY_ERROR) {
+            lz_diag_format(&sc->diags.items[i], sc->error, sizeof sc->error);
+            return st;
+        }
+    }
+    return fail(sc, st, "%s: %s", what, luz_status_string(st));
+}
+
+luz_status lz_api_add_loaded_mesh(luz_scene *sc, lz_mesh *src, int material, int *id)
+{
+    luz_status st = check_building(sc, "luz_scene_add_mesh");
+    if (st)
+        return st;
+    lz_mesh *m = lz_scene_new_mesh(sc->s);
+    if (!m)
+        return LUZ_ERR_NOMEM;
+    *m = *src;
+    m->accel = NULL;
+    m->refcount = 1;
+    src->verts = src->normals = NULL;
+    src->tris = src->ntris_idx = NULL;
+    src->flat = NULL;
+    lz_object o;
+    memset(&o, 0, sizeof o);
+    o.shape = LZ_SHAPE_MESH;
+    o.u.mesh.mesh = m;
+    return add_object(sc, &o, material, id, "luz_scene_add_mesh");
+}
+
 static lz_xform to_xform(luz_transform t, int *ok)
 {
     lz_xform x;

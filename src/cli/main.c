@@ -34,10 +34,11 @@ typedef struct cli_options {
 
 static void usage(FILE *f)
 {
-    fputs("usage: luz [options] [scene.pov]\n"
+    fputs("usage: luz [options] [scene.pov | model.ply | model.obj]\n"
           "\n"
           "Renders a scene written in POV-Ray 3.7's scene language (the subset luz\n"
           "supports; see README.md).  Without a scene, renders luz's built-in default scene.\n"
+          "A mesh file (OBJ or PLY) is framed automatically with a camera, lights and a floor.\n"
           "Options may come before or after the scene.\n"
           "\n"
           "Output:\n"
@@ -387,8 +388,13 @@ int main(int argc, char **argv)
     luz_parse_options_init(&popt);
     popt.include_dirs = o.include_dirs;
     popt.include_dir_count = o.ninclude;
-    luz_status ls = o.scene ? luz_scene_load_pov_file(scene, o.scene, &popt)
-                            : luz_scene_load_default(scene);
+    luz_status ls;
+    if (!o.scene)
+        ls = luz_scene_load_default(scene);
+    else if (ends_with(o.scene, ".ply") || ends_with(o.scene, ".obj"))
+        ls = luz_scene_load_mesh_framed(scene, o.scene, (double)o.width / o.height);
+    else
+        ls = luz_scene_load_pov_file(scene, o.scene, &popt);
     print_diagnostics(scene, o.quiet);
     if (ls != LUZ_OK) {
         if (luz_scene_diagnostic_count(scene) == 0)

@@ -116,5 +116,13 @@ else
 fi
 if ls -a "$TMP" | grep -q '^\.slow\.png'; then bad cli_interrupt_no_temp "temporary file left"; else ok cli_interrupt_no_temp; fi
 
+# Mesh files are framed automatically; bad ones give file:line errors.
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 4\n' > "$TMP/tet.obj"
+expect cli_mesh_obj 0 '' -- -q -W 16 -H 12 "$TMP/tet.obj" -o "$TMP/tet.png"
+if [ -s "$TMP/tet.png" ]; then ok cli_mesh_obj_written; else bad cli_mesh_obj_written "no tet.png"; fi
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n' > "$TMP/badidx.obj"
+expect cli_mesh_bad_index 1 'badidx.obj:4:' -- -q -W 16 -H 12 "$TMP/badidx.obj" -o "$TMP/badidx.png"
+if [ -e "$TMP/badidx.png" ]; then bad cli_mesh_bad_index_no_output "written"; else ok cli_mesh_bad_index_no_output; fi
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
