@@ -156,7 +156,7 @@ install: all
 	install -m 644 build/libluz.a $(DESTDIR)$(PREFIX)/lib/libluz.a
 	install -m 755 build/libluz.so $(DESTDIR)$(PREFIX)/lib/libluz.so
 	install -m 644 include/luz.h $(DESTDIR)$(PREFIX)/include/luz.h
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|0.1.0|' src/luz.pc.in \
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|0.1.0|' -e 's|@LIBS_PRIVATE@|$(LZ_LIBS)|' src/luz.pc.in \
 		> $(DESTDIR)$(PREFIX)/lib/pkgconfig/luz.pc
 
 uninstall:

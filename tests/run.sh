@@ -54,6 +54,11 @@ if [ -z "$T" ]; then
         count window "$log/window.txt"
     fi
 
+    echo "== make install and pkg-config (tests/install.sh)"
+    sh tests/install.sh > "$log/install.txt" 2>&1
+    grep -E '^FAIL|^    ' "$log/install.txt"
+    count install "$log/install.txt"
+
     echo "== symbol hygiene (tests/symbols.sh)"
     sh tests/symbols.sh > "$log/symbols.txt" 2>&1
     grep -E '^FAIL|^    ' "$log/symbols.txt"
