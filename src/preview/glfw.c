@@ -36,6 +36,7 @@
 #include "image/image.h"
 #include "preview/gldraw.h"
 #include "preview/preview.h"
+#include "scene/accel.h"
 #include "trace/trace.h"
 
 enum { TILE = 64, MAX_THREADS = 64, FIRST_STEP = 16 };
@@ -268,6 +269,23 @@ static void orbit(ui *u, double dx, double dy)
     u->cam = lz_preview_orbit(&u->drag_cam, u->centre, dx * 0.01, dy * 0.01);
 }
 
+/*
+ * The orbit centre when the caller gives none (lz_camera keeps no look_at):
+ * the first surface on the view axis, which is the look_at point when it
+ * lies on an object; else one direction length ahead.
+ */
+static lz_vec3 default_centre(const lz_scene *s)
+{
+    const lz_camera *c = &s->camera;
+    lz_ray r;
+    r.o = c->location;
+    r.d = v3_norm(c->direction);
+    lz_hit h;
+    if (lz_scene_closest(s, &r, 1e-4, LZ_MAX_DISTANCE, LZ_OBJ_NO_IMAGE, &h))
+        return v3_madd(r.o, r.d, h.t);
+    return v3_add(c->location, c->direction);
+}
+
 static void drag_begin(ui *u, double x, double y)
 {
     tracer_stop(&u->tr); /* free the cores for the preview */
@@ -487,7 +505,7 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *opts, char
     u->o = o;
     u->scene = s;
     u->cam = s->camera;
-    u->centre = o->has_look_at ? o->look_at : v3_add(s->camera.location, s->camera.direction);
+    u->centre = o->has_look_at ? o->look_at : default_centre(s);
     tracer *t = &u->tr;
     pthread_mutex_init(&t->mu, NULL);
     t->w = o->width;
@@ -569,7 +587,7 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *opts, char
                 u->scene = ns;
                 u->cam = ns->camera;
                 if (!o->has_look_at)
-                    u->centre = v3_add(ns->camera.location, ns->camera.direction);
+                    u->centre = default_centre(ns);
                 u->dragging = 0;
                 u->want_render = 2; /* 2: say "reloaded" */
             } else if (r < 0) {

@@ -78,7 +78,8 @@ typedef struct lz_window_opts {
     int aa_depth;
     const char *title;       /* e.g. the scene file name; default "luz" */
     int has_look_at;         /* orbit centre given */
-    lz_vec3 look_at;         /* orbit centre; without it: location + direction */
+    lz_vec3 look_at;         /* orbit centre; without it: the first surface on the view axis
+                                (else location + direction) */
     int display_linear;      /* 1: show linear values; 0 (default): sRGB-encode as the PNG writer */
     lz_save_fn save;         /* S key; NULL: S does nothing */
     void *save_user;
@@ -135,7 +136,7 @@ void lz_scene_watch_free(lz_scene_watch *w);
 /* The S key (support.c): lz_save_file is an lz_save_fn taking an lz_save_target as user. */
 typedef struct lz_save_target {
     const char *path; /* format from the extension, as luz_image_write */
-    int bits;         /* 8 or 16 (0 for .pfm) */
+    int bits;         /* as lz_image_write: 8 or 16, 0 = the format's default */
     int linear;       /* 1: linear values (File_Gamma=1.0) */
 } lz_save_target;
 
