@@ -175,14 +175,25 @@ typedef struct drawer {
     int last_idx;   /* checker colour last given to GL */
     const lz_finish *fin;
     GLuint tex_name; /* the 3D texture of checker pigments */
+    double lv;       /* #version (0: 3.7), for the opacity formula */
     int pass;        /* 0 lit (opaque), 1 multiply by fil, 2 lit and added (transparent) */
     int face;        /* 0 every triangle; -1 / 1 only those seen from the back / front */
 } drawer;
 
+/* att = 1 - f - t; below #version 3.7, 1 - (f*max(C) + t) (section 2.1). */
+static double opacity(const drawer *d, const lz_colour *c)
+{
+    if (d->lv > 0 && d->lv < 3.7 - 1e-9) {
+        double m = c->r > c->g ? c->r : c->g;
+        return 1 - (c->f * (m > c->b ? m : c->b) + c->t);
+    }
+    return 1 - c->f - c->t;
+}
+
 static void set_colour_material(drawer *d, const lz_colour *c)
 {
     const lz_finish *f = d->fin;
-    double att = 1 - c->f - c->t;
+    double att = opacity(d, c);
     GLfloat amb[4] = {(GLfloat)(c->r * f->ambient.r * att), (GLfloat)(c->g * f->ambient.g * att),
                       (GLfloat)(c->b * f->ambient.b * att), 1};
     GLfloat dif[4] = {(GLfloat)(c->r * f->diffuse * att), (GLfloat)(c->g * f->diffuse * att),
@@ -250,7 +261,7 @@ static void begin_object(drawer *d, const lz_object *o)
         GLfloat tex[2 * 2 * 2 * 3];
         for (int k = 0; k < 8; k++) {
             const lz_colour *c = &d->pig->colour[((k & 1) + ((k >> 1) & 1) + (k >> 2)) & 1];
-            double att = 1 - c->f - c->t;
+            double att = opacity(d, c);
             tex[3 * k] = (GLfloat)(c->r * att);
             tex[3 * k + 1] = (GLfloat)(c->g * att);
             tex[3 * k + 2] = (GLfloat)(c->b * att);
@@ -741,6 +752,7 @@ int lz_gl_draw_scene(const lz_gl *gl, const lz_scene *s, const lz_camera *cam, i
     memset(&d, 0, sizeof d);
     d.gl = gl;
     d.eye = cam->location;
+    d.lv = s->globals.language_version;
     /* Scene size and the nearest surface, for the near plane and the plane grids. */
     double scale = 0, nearest = HUGE_VAL;
     for (size_t i = 0; i < s->nobjects; i++) {
