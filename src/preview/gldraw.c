@@ -298,7 +298,12 @@ static int checker_index(const lz_pigment *p, lz_vec3 w)
     return (int)(s & 1);
 }
 
-/* One world-space triangle, normals turned towards the eye (section 2.0). */
+/*
+ * One world-space triangle.  Each vertex normal is turned towards the eye
+ * where it faces away, as POV-Ray turns the (interpolated) normal at each
+ * hit (section 2.0): for flat faces that is the face's side, for smooth
+ * ones it also darkens a grazing vertex as luz does near a silhouette.
+ */
 static void tri_world(drawer *d, const lz_vec3 p[3], const lz_vec3 n[3])
 {
     lz_vec3 fn = v3_cross(v3_sub(p[1], p[0]), v3_sub(p[2], p[0]));
@@ -336,7 +341,8 @@ static void tri_world(drawer *d, const lz_vec3 p[3], const lz_vec3 n[3])
             lz_vec3 q = lz_xform_inv_point(&d->pig->pattern, p[i]);
             d->gl->TexCoord3d(q.x / 2, q.y / 2, q.z / 2);
         }
-        d->gl->Normal3d(side * n[i].x, side * n[i].y, side * n[i].z);
+        double sv = v3_dot(n[i], v3_sub(d->eye, p[i])) < 0 ? -1.0 : 1.0;
+        d->gl->Normal3d(sv * n[i].x, sv * n[i].y, sv * n[i].z);
         d->gl->Vertex3d(p[i].x, p[i].y, p[i].z);
     }
 }

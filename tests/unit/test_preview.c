@@ -577,8 +577,15 @@ static void judge(int with_floor)
     luz_camera_desc_init(&cd);
     cd.right = vec(4.0 / 3, 0, 0);
     luz_scene_set_camera(s, &cd);
-    CHECK_EQ(luz_scene_add_mesh(s, v, (size_t)nv, t, (size_t)nt, NULL, mat, NULL), LUZ_OK);
-    if (with_floor == 2) {
+    float nrm[3 * (NU * (NV + 1))]; /* smooth variant: the sphere's own normals */
+    for (int i = 0; i < nv; i++) {
+        lz_vec3 n = v3_norm(v3(v[3 * i], v[3 * i + 1], v[3 * i + 2] - 5));
+        nrm[3 * i] = (float)n.x, nrm[3 * i + 1] = (float)n.y, nrm[3 * i + 2] = (float)n.z;
+    }
+    CHECK_EQ(luz_scene_add_mesh(s, v, (size_t)nv, t, (size_t)nt, with_floor == 3 ? nrm : NULL,
+                                mat, NULL),
+             LUZ_OK);
+    if (with_floor >= 2) {
         luz_light_desc l;
         luz_light_desc_init(&l);
         l.kind = LUZ_LIGHT_PARALLEL;
@@ -627,13 +634,18 @@ static void judge(int with_floor)
         fprintf(stderr, "    note: the tracer renders black (not merged yet): comparison skipped\n");
     } else {
         int covered = 0, differ = 0;
-        double maxd = 0;
+        double maxd = 0, sumd = 0;
         for (int i = 0; i < W * H; i++) {
             double d = 0;
             for (int k = 0; k < 3; k++)
                 d = fmax(d, fabs((double)gl[3 * i + k] - rt[3 * i + k]));
             covered += fabs(rt[3 * i] - 0.05) > 1e-6 || fabs(rt[3 * i + 2] - 0.3) > 1e-6;
-            if (d > 1e-4) {
+            sumd += d;
+            if (with_floor == 3 && d > 0.05 && getenv("LZ_PREVIEW_VERBOSE"))
+                fprintf(stderr, "    smooth differ at (%d,%d): gl %.4f %.4f %.4f rt %.4f %.4f %.4f\n",
+                        i % W, i / W, gl[3 * i], gl[3 * i + 1], gl[3 * i + 2], rt[3 * i],
+                        rt[3 * i + 1], rt[3 * i + 2]);
+            if (d > 1e-4 && with_floor != 3) {
                 differ++;
                 if (getenv("LZ_PREVIEW_VERBOSE"))
                     fprintf(stderr, "    differ at (%d,%d): gl %.4f %.4f %.4f rt %.4f %.4f %.4f\n",
@@ -643,10 +655,17 @@ static void judge(int with_floor)
             maxd = fmax(maxd, d);
         }
         fprintf(stderr, "    measured%s: %d of %d covered pixels differ by more than 1e-4 (max %.3g)\n",
-                with_floor == 2 ? " (see-through)" : with_floor ? " (with floor)" : "", differ,
+                with_floor == 2 ? " (see-through)" : with_floor == 3 ? " (smooth)"
+                : with_floor ? " (with floor)" : "", differ,
                 covered, maxd);
         CHECK(covered > 1000);
-        CHECK(differ <= covered / 200);
+        if (with_floor == 3) {
+            fprintf(stderr, "    measured (smooth): mean difference %.4f, max %.3g\n",
+                    sumd / covered, maxd);
+            CHECK(sumd / covered < 0.02);
+        } else {
+            CHECK(differ <= covered / 200);
+        }
     }
     luz_image_destroy(img);
     free(gl);
@@ -786,4 +805,20 @@ TEST(preview_matches_tracer_see_through_mesh)
 {
     if (lz_preview_have_osmesa())
         judge(2);
+}
+
+/*
+ * Smooth normals: luz interpolates the normal per pixel (Phong shading), GL
+ * the vertex colours (Gouraud), so they differ inside faces; informative,
+ * with a loose bound on the mean.  Measured on this coarse 16x8 sphere:
+ * mean 0.011 per pixel, 44 of 3176 pixels off by more than 0.05 (max 0.44),
+ * all near the outline, where the interpolated normal turns away from the
+ * viewer and luz flips it per pixel (section 2.0), leaving ambient-only
+ * specks that per-vertex lighting cannot have.  The strict partner for
+ * GL_SMOOTH is the chapter's `gouraud` tonalization (a later issue).
+ */
+TEST(preview_smooth_mesh_close_to_tracer)
+{
+    if (lz_preview_have_osmesa())
+        judge(3);
 }
