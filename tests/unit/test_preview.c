@@ -519,11 +519,12 @@ TEST(preview_checker_plane)
  * the mesh's silhouette at its widest vertices; their centres lie 0.00023
  * pixel outside the exact outline (checked by an exact ray-triangle test),
  * below GL's subpixel snapping (llvmpipe: 1/256 pixel), so GL covers them
- * and the tracer rightly does not.  With the checker floor: 11 of 11188,
- * those 4 plus 7 floor pixels on a square's border, where GL's perspective
- * interpolation of the texture coordinate (float) and the tracer's hit point
- * (double) fall on either side of the integer.  Everything else agrees to
- * float rounding.  Smooth meshes are not compared here: luz interpolates
+ * and the tracer rightly does not.  With the checker floor: 4 of 11188,
+ * the same 4 (earlier builds also had up to 7 floor pixels on a square's
+ * border, where GL's float interpolation of the texture coordinate and the
+ * tracer's double hit point can fall on either side of the integer; the
+ * 0.5% allowance keeps room for those).  Everything else agrees to float
+ * rounding.  Smooth meshes are not compared here: luz interpolates
  * the normal per pixel (Phong), GL the colour per vertex (Gouraud); the
  * chapter's `gouraud` tonalization (a later issue) is the strict partner
  * for GL_SMOOTH.
