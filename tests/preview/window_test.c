@@ -110,7 +110,7 @@ static int compare_shown(const unsigned char *shown, luz_scene *sc, int w, int h
     luz_render_options_init(&ro);
     ro.width = w;
     ro.height = h;
-    /* One thread: lz_render with threads > 1 and no progress callback spins (trace/render.c, reported). */
+    /* One thread keeps this cheap beside the window's workers (same image for any count). */
     ro.threads = 1;
     luz_image *img = luz_image_create(w, h);
     luz_render(sc, &ro, img);
