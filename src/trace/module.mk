@@ -1,2 +1,2 @@
-LIB_SRC += src/trace/render.c src/trace/raytree.c src/trace/explain.c
+LIB_SRC += src/trace/render.c src/trace/raytree.c src/trace/explain.c src/trace/containers.c
 TEST_SRC += tests/unit/test_trace.c

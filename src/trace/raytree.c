@@ -37,25 +37,6 @@ int lz_tracer_init(lz_tracer *t, const lz_scene *s)
 
 void lz_tracer_free(lz_tracer *t) { lz_shadow_ctx_free(&t->shadow); }
 
-/* POV-Ray's Bounding_Threshold: with fewer objects there are no bounding slabs and the
- * camera's interior list keeps the scene order (section 4.4). */
-#define BOUNDING_THRESHOLD 3
-
-void lz_camera_interiors(const lz_scene *s, lz_vec3 p, lz_ilist *out)
-{
-    out->n = 0;
-    int slabs = s->nobjects >= BOUNDING_THRESHOLD;
-    for (int pass = 0; pass < (slabs ? 2 : 1); pass++) {
-        for (size_t i = 0; i < s->nobjects; i++) {
-            const lz_object *o = s->objects[i];
-            if (slabs && (pass == 0) == lz_bbox_is_bounded(o->bounds))
-                continue;
-            if (lz_geom_inside(o, p))
-                lz_ilist_append(out, o->interior);
-        }
-    }
-}
-
 /* The rgb seen where a ray hits nothing: transmit premultiplied, filter ignored (section 7). */
 static lz_rgb background(const lz_scene *s)
 {

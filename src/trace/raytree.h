@@ -60,9 +60,9 @@ void lz_tracer_free(lz_tracer *t);
 
 /*
  * The interiors containing point p, as a primary ray from p starts with them
- * (section 4.4): planes and other unbounded objects first when the scene has
- * at least 3 objects (POV-Ray's Bounding_Threshold), then the others in scene
- * order.
+ * (section 4.4): below 3 objects (POV-Ray's Bounding_Threshold) in scene
+ * order; otherwise planes and other unbounded objects first, then the others
+ * in the leaf order of POV-Ray's bounding-slab tree (containers.c).
  */
 void lz_camera_interiors(const lz_scene *s, lz_vec3 p, lz_ilist *out);
 

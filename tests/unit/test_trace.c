@@ -356,6 +356,33 @@ TEST(trace_relative_ior_single_and_nested)
     lz_scene_free(s);
 }
 
+TEST(trace_camera_interiors_slab_tree_order)
+{
+    /* Scene order B, A, C; POV-Ray's slab tree (3 objects: one leaf, sorted by box centre on
+     * the axis find_axis picks, x here) orders them A (x 0), B (x 1), C.  The camera is inside
+     * A and B, so the list is [A, B]: hitting B from inside gives n = ior_B/ior_B = 1, F = 0,
+     * only B's emission.  Scene order [B, A] would give n = 1.2/1.5 and a reflection. */
+    lz_scene *s = lz_scene_new();
+    lz_object *b = sphere(s, v3(1, 0, 0), 2);
+    lz_object *a = sphere(s, v3(0, 0, 0), 10);
+    sphere(s, v3(100, 100, 100), 1);
+    dark(b);
+    set_colour(b, 1, 1, 1, 0, 0);
+    b->texture->finish.emission = rgb(1, 1, 1);
+    b->texture->finish.refl_fresnel = 1;
+    b->texture->finish.refl_max = rgb(1, 1, 1);
+    b->interior->ior = 1.5;
+    a->interior->ior = 1.2;
+    CHECK(lz_scene_commit(s, 1));
+    lz_ilist il;
+    lz_camera_interiors(s, v3(0, 0, 0), &il);
+    CHECK_EQ(il.n, 2);
+    CHECK(il.v[0] == a->interior);
+    CHECK(il.v[1] == b->interior);
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(1, 0, 0)).r, 1.0, 1e-12);
+    lz_scene_free(s);
+}
+
 /* ---- refraction ---- */
 
 TEST(trace_snell_direction)
