@@ -56,6 +56,7 @@ include src/shade/module.mk
 include src/light/module.mk
 include src/trace/module.mk
 include src/image/module.mk
+include src/meshio/module.mk
 include src/api/module.mk
 include tests/tests.mk
 
@@ -155,7 +156,7 @@ install: all
 	install -m 644 build/libluz.a $(DESTDIR)$(PREFIX)/lib/libluz.a
 	install -m 755 build/libluz.so $(DESTDIR)$(PREFIX)/lib/libluz.so
 	install -m 644 include/luz.h $(DESTDIR)$(PREFIX)/include/luz.h
-	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|0.1.0|' src/luz.pc.in \
+	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|0.1.0|' -e 's|@LIBS_PRIVATE@|$(LZ_LIBS)|' src/luz.pc.in \
 		> $(DESTDIR)$(PREFIX)/lib/pkgconfig/luz.pc
 
 uninstall:
@@ -229,8 +230,9 @@ build/tools/mesh2pov: build/obj/tools/mesh2pov.o $(MESHIO_OBJ) build/libluz.a
 
 tools: build/tools/mesh2pov
 
-bench: build/tools/bench
+bench: build/tools/bench build/tools/mesh2pov build/luz build/tools/imgdiff
 	./build/tools/bench --models $(MODELS) $(BENCH_ARGS)
+	sh tools/bench/render.sh $(MODELS)
 
 -include build/obj/tools/bench/bench.d
 
@@ -299,9 +301,7 @@ build/libluz.a build/libluz.so: $(LZ_PREVIEW_OBJ)
 build/test/libluz-san.a: $(LZ_PREVIEW_TOBJ)
 build/test/unit: $(LZ_PREVIEW_TOBJ) $(LZ_PREVIEW_TEST_OBJ)
 build/test/registry.c: $(LZ_PREVIEW_TEST_SRC)
-# Those links end with "$^ -lm"; the libraries ride on the compiler flags
-# (private: not inherited by the objects).  Lead: "$^ -lm $(LZ_LIBS)" there is cleaner.
-build/test/unit build/test/luz: private TEST_CFLAGS += $(LZ_PREVIEW_LIBS)
+# (Their links end with $(LZ_LIBS), which now holds the preview's libraries.)
 
 # Rebuild the preview objects when the detected configuration changes.
 LZ_PREVIEW_CFG := osmesa=$(LZ_HAVE_OSMESA) glfw=$(LZ_HAVE_GLFW)

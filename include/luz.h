@@ -208,6 +208,22 @@ LUZ_API luz_status luz_scene_add_mesh(luz_scene *scene, const float *vertices,
                                       int *id);
 
 /*
+ * Adds a triangle mesh read from a Wavefront OBJ or PLY file (ascii or
+ * binary; told apart by content).  Errors ("file:line: error: ...") go to
+ * the diagnostics and luz_scene_last_error.  *id receives the object id.
+ */
+LUZ_API luz_status luz_scene_add_mesh_file(luz_scene *scene, const char *path, int material,
+                                           int *id);
+
+/*
+ * Loads a mesh file into an empty scene and frames it: a camera looking at
+ * the model from the front-left-above so it fills the view for an image of
+ * the given aspect (width / height), a key light, a fill light and a
+ * checker floor under the model.  For `luz model.ply`.
+ */
+LUZ_API luz_status luz_scene_load_mesh_framed(luz_scene *scene, const char *path, double aspect);
+
+/*
  * An affine transform in POV-Ray's form: p' = p * M, M given by its 12
  * values as in the `matrix` keyword (rows m00 m01 m02, m10.., m20.., and the
  * translation m30 m31 m32).
@@ -273,9 +289,43 @@ LUZ_API int luz_image_height(const luz_image *image);
 LUZ_API float *luz_image_pixels(luz_image *image);
 LUZ_API const char *luz_image_last_error(const luz_image *image);
 
+/*
+ * Extra layers an image can carry beside its colour (computed by luz_render
+ * when asked for in luz_render_options.layers, written as named layers of
+ * an EXR file), all from the primary ray through each pixel centre.
+ */
+typedef enum luz_layer {
+    LUZ_LAYER_DEPTH,       /* 1 channel: distance along the primary ray; +inf on a miss */
+    LUZ_LAYER_NORMAL,      /* 3: world-space unit normal facing the viewer; 0 on a miss */
+    LUZ_LAYER_ALBEDO,      /* 3: the pigment colour at the first hit */
+    LUZ_LAYER_ILLUMINANCE, /* 3: sum of I_i * f_at,i * cos(theta_i) there, shadows included */
+    LUZ_LAYER_OBJECT,      /* 1: the object id + 1; 0 on a miss */
+    LUZ_LAYER_COUNT
+} luz_layer;
+
+/* The layer's name ("depth", "normal", ...), or NULL. */
+LUZ_API const char *luz_layer_name(luz_layer layer);
+/*
+ * The pixels of a layer (row-major from the top, *channels floats a pixel),
+ * or NULL if the last render did not compute it.  Borrowed from the image.
+ */
+LUZ_API const float *luz_image_layer(const luz_image *image, luz_layer layer, int *channels);
+
+typedef enum luz_exr_compression {
+    LUZ_EXR_ZIP,  /* the default */
+    LUZ_EXR_PIZ,
+    LUZ_EXR_NONE,
+    LUZ_EXR_COMPRESSION_COUNT
+} luz_exr_compression;
+
 typedef struct luz_write_options {
-    int bits;   /* 0 (default): the format's own (8 for PNG/PPM); 8 or 16 for PNG and PPM */
-    int linear; /* 1: write linear values (POV-Ray's File_Gamma=1.0); 0: sRGB */
+    int bits;   /* 0 (default): the format's own (8 for PNG/PPM, half for EXR);
+                   8 or 16 for PNG and PPM; 16 (half) or 32 (float) for EXR */
+    int linear; /* 1: write linear values (POV-Ray's File_Gamma=1.0); 0: sRGB.  PFM and
+                   EXR are always linear and unclamped */
+    luz_exr_compression exr_compression; /* default zip */
+    unsigned exr_layers; /* layers to write into an EXR file (bits 1u << LUZ_LAYER_...);
+                            each must have been computed by the render */
 } luz_write_options;
 
 LUZ_API void luz_write_options_init(luz_write_options *opt);
@@ -309,6 +359,7 @@ typedef struct luz_render_options {
     int jitter;          /* default 1 when AA is on; luz's own reproducible jitter */
     luz_progress_fn progress;
     void *progress_user;
+    unsigned layers;     /* extra layers to compute: bits (1u << LUZ_LAYER_...); default 0 */
 } luz_render_options;
 
 LUZ_API void luz_render_options_init(luz_render_options *opt);

@@ -47,6 +47,18 @@ if [ -z "$T" ]; then
     grep -E '^FAIL|^    ' "$log/cli.txt"
     count cli "$log/cli.txt"
 
+    if [ -x build/test/preview_window ]; then
+        echo "== GL window under Xvfb (tests/preview/run.sh)"
+        sh tests/preview/run.sh build/test/preview_window > "$log/window.txt" 2>&1
+        grep -E '^FAIL|^    |skipped' "$log/window.txt"
+        count window "$log/window.txt"
+    fi
+
+    echo "== make install and pkg-config (tests/install.sh)"
+    sh tests/install.sh > "$log/install.txt" 2>&1
+    grep -E '^FAIL|^    ' "$log/install.txt"
+    count install "$log/install.txt"
+
     echo "== symbol hygiene (tests/symbols.sh)"
     sh tests/symbols.sh > "$log/symbols.txt" 2>&1
     grep -E '^FAIL|^    ' "$log/symbols.txt"
