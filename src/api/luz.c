@@ -955,7 +955,7 @@ luz_status luz_scene_intersect(luz_scene *sc, luz_vec3 o, luz_vec3 d, luz_hit *o
         return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_intersect: zero direction");
     memset(out, 0, sizeof *out);
     lz_hit h;
-    if (!lz_scene_closest(sc->s, &r, 1e-4, LZ_MAX_DISTANCE, 0, &h))
+    if (!lz_scene_closest(sc->s, &r, 1e-4, HUGE_VAL, 0, &h))
         return LUZ_OK;
     lz_vec3 ng, ns;
     lz_geom_normal(&h, &r, &ng, &ns);

@@ -281,7 +281,7 @@ static lz_vec3 default_centre(const lz_scene *s)
     r.o = c->location;
     r.d = v3_norm(c->direction);
     lz_hit h;
-    if (lz_scene_closest(s, &r, 1e-4, LZ_MAX_DISTANCE, LZ_OBJ_NO_IMAGE, &h))
+    if (lz_scene_closest(s, &r, 1e-4, HUGE_VAL, LZ_OBJ_NO_IMAGE, &h))
         return v3_madd(r.o, r.d, h.t);
     return v3_add(c->location, c->direction);
 }

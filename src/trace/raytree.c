@@ -316,7 +316,7 @@ lz_rgb lz_trace_ray(lz_tracer *t, const lz_ray *r, const lz_ilist *il, int level
     unsigned skip = ((flags & LZ_RAYF_IMAGE) ? LZ_OBJ_NO_IMAGE : 0u) |
                     ((flags & LZ_RAYF_REFLECTION) ? LZ_OBJ_NO_REFLECTION : 0u);
     lz_hit h;
-    if (!lz_scene_closest(t->scene, r, LZ_MIN_ISECT_DEPTH, LZ_MAX_DISTANCE, skip, &h)) {
+    if (!lz_scene_closest(t->scene, r, LZ_MIN_ISECT_DEPTH, HUGE_VAL, skip, &h)) {
         col = background(t->scene);
     } else {
         lz_explain *saved = t->ex;
