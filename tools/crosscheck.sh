@@ -143,7 +143,7 @@ run_one() {
         esac
         res=$("$IMGDIFF" --diff "$base.diff.png" --json "$@" "$base.pov.ppm" "$base.luz.ppm" 2>"$base.diff.log")
         dst=$?
-        metrics=$(printf '%s\n' "$res" | awk '/^imgdiff: / { sub(/^imgdiff: [^ ]* vs [^ ]* /, ""); print; exit }')
+        metrics=$(printf '%s\n' "$res" | awk '/^imgdiff: / { sub(/^imgdiff: [^ ]* vs [^ ]* /, ""); sub(/ (PASS|FAIL)$/, ""); print; exit }')
         json=$(printf '%s\n' "$res" | awk '/^[{]/ { print; exit }')
         case $dst in
         0) status=PASS ;;
