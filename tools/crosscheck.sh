@@ -207,18 +207,23 @@ if [ -z "$names" ]; then
     names=$all
 else
     for n in $names; do
-        if [ -z "$(manifest_line "$n")" ]; then
-            echo "crosscheck: no scene '$n' in $MANIFEST" >&2
-            exit 2
-        fi
+        case "
+$all
+" in
+        *"
+$n
+"*) ;;
+        *) echo "crosscheck: no scene '$n' in $MANIFEST" >&2; exit 2 ;;
+        esac
     done
 fi
-# Sanity-check the manifest lines we are about to use.
+# Sanity-check the manifest (one awk pass) and the scene files.
+bad=$(awk '!/^[[:space:]]*(#|$)/ && (NF < 6 || $2 !~ /^[0-9]+x[0-9]+$/) { print $1 }' "$MANIFEST")
+if [ -n "$bad" ]; then
+    echo "crosscheck: bad manifest line for:" $bad "(want: name WxH povray-options max_abs max_over2 allow reason...)" >&2
+    exit 2
+fi
 for n in $names; do
-    if ! manifest_line "$n" | awk '{ if (NF < 6 || $2 !~ /^[0-9]+x[0-9]+$/) exit 1 }'; then
-        echo "crosscheck: bad manifest line for '$n' (want: name WxH povray-options max_abs max_over2 allow reason...)" >&2
-        exit 2
-    fi
     if [ ! -f "$SCENES/$n.pov" ]; then
         echo "crosscheck: $SCENES/$n.pov not found" >&2
         exit 2
