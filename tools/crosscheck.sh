@@ -16,6 +16,7 @@
 #   -t N          luz threads per scene (default 1)
 #   --refs        compare against the committed references even if povray is installed
 #   --references  regenerate reference_scenes/ref/ with POV-Ray (no luz needed)
+#   --scale F     live robustness run with every size multiplied by F (e.g. 1.5)
 #   NAME...       only these scenes (manifest names, with or without .pov)
 # Run from the top of the source tree. See tools/xcheck_lib.sh for LUZ/IMGDIFF/POVRAY.
 
@@ -87,6 +88,15 @@ run_one() {
     shift 6 2>/dev/null
     reason="$*"
     w=${size%x*} h=${size#*x}
+    if [ "${XC_SCALE:-1}" != 1 ]; then
+        # --scale: a robustness run at another size; cache:N caps grow with the area.
+        w=$(awk -v v="$w" -v s="$XC_SCALE" 'BEGIN { printf "%d", v * s + 0.5 }')
+        h=$(awk -v v="$h" -v s="$XC_SCALE" 'BEGIN { printf "%d", v * s + 0.5 }')
+        size=${w}x$h
+        case $allow in cache:*)
+            allow=cache:$(awk -v v="${allow#cache:}" -v s="$XC_SCALE" 'BEGIN { printf "%d", v * s * s + 0.999 }') ;;
+        esac
+    fi
     scene=$SCENES/$name.pov
     base=$OUT/$name
     pov_ms=- luz_ms=- status=FAIL note= metrics= json=
@@ -188,6 +198,7 @@ while [ $# -gt 0 ]; do
     -t) LUZ_THREADS=$2; shift ;;
     -t*) LUZ_THREADS=${1#-t} ;;
     --refs) force_refs=1 ;;
+    --scale) XC_SCALE=$2; shift ;;
     --references) mode=references ;;
     -h|--help) usage ;;
     -*) echo "crosscheck: unknown option '$1'" >&2; usage ;;
@@ -195,7 +206,11 @@ while [ $# -gt 0 ]; do
     esac
     shift
 done
-export LUZ IMGDIFF POVRAY LUZ_THREADS
+export LUZ IMGDIFF POVRAY LUZ_THREADS XC_SCALE
+if [ "${XC_SCALE:-1}" != 1 ] && { [ $force_refs -eq 1 ] || [ "$mode" = references ]; }; then
+    echo "crosscheck: --scale renders at other sizes, so it needs a live POV-Ray (not --refs/--references)" >&2
+    exit 2
+fi
 case $jobs in ''|*[!0-9]*|0) echo "crosscheck: bad -j value" >&2; exit 2 ;; esac
 
 if [ ! -f "$MANIFEST" ]; then
@@ -255,6 +270,10 @@ else
             why="povray is not installed"
         fi
         echo "crosscheck: $why: comparing luz against the COMMITTED REFERENCES in $REFDIR (${ver:-unknown POV-Ray version}), not a live POV-Ray"
+    fi
+    if [ "$mode" = refs ] && [ "${XC_SCALE:-1}" != 1 ]; then
+        echo "crosscheck: --scale needs a live POV-Ray" >&2
+        exit 2
     fi
     if [ ! -x "$IMGDIFF" ]; then
         echo "crosscheck: warning: $IMGDIFF not found (make tools); every scene will fail" >&2
