@@ -9,8 +9,9 @@
  *     ray-traced image filling in coarse to fine, with the GL preview drawn
  *     while the camera is orbited with the mouse.
  * What GL draws is POV-Ray's local model with Gouraud shading only: the
- * preview has no shadows, no reflection and no refraction (they need rays),
- * and lights, finishes and the camera are mapped as gldraw.c explains.
+ * preview has no shadows, no reflection and no refraction (they need rays;
+ * filter/transmit are seen straight through), and lights, finishes and the
+ * camera are mapped as gldraw.c explains.
  *
  * Only the files of src/preview include GL, OSMesa or GLFW headers.  A build without
  * a library keeps these functions; they then return LUZ_ERR_UNSUPPORTED with
@@ -77,7 +78,8 @@ typedef struct lz_window_opts {
     int aa_depth;
     const char *title;       /* e.g. the scene file name; default "luz" */
     int has_look_at;         /* orbit centre given */
-    lz_vec3 look_at;         /* orbit centre; without it: location + direction */
+    lz_vec3 look_at;         /* orbit centre; without it: the first surface on the view axis
+                                (else location + direction) */
     int display_linear;      /* 1: show linear values; 0 (default): sRGB-encode as the PNG writer */
     lz_save_fn save;         /* S key; NULL: S does nothing */
     void *save_user;
@@ -86,7 +88,8 @@ typedef struct lz_window_opts {
     /* For tests and scripted use. */
     int exit_when_done;      /* close once the first render is complete and shown */
     unsigned char *capture;  /* if not NULL: receives w*h*3 bytes of the final frame (glReadPixels, top row first) */
-    unsigned char *capture_gl; /* if not NULL: receives the GL preview drawn in the window (w*h*3 bytes) */
+    unsigned char *capture_gl; /* if not NULL: receives the GL preview as GL drew it in the window (w*h*3 bytes, linear) */
+    const char *test_keys;   /* keys pressed one per finished render, e.g. "RS" (R, S, Q) */
     int test_drag;           /* 1: script a drag by (test_drag_dx, test_drag_dy) pixels at start */
     double test_drag_dx, test_drag_dy; /* (capture_gl then gets the frame drawn while dragging) */
 } lz_window_opts;
@@ -133,7 +136,7 @@ void lz_scene_watch_free(lz_scene_watch *w);
 /* The S key (support.c): lz_save_file is an lz_save_fn taking an lz_save_target as user. */
 typedef struct lz_save_target {
     const char *path; /* format from the extension, as luz_image_write */
-    int bits;         /* 8 or 16 (0 for .pfm) */
+    int bits;         /* as lz_image_write: 8 or 16, 0 = the format's default */
     int linear;       /* 1: linear values (File_Gamma=1.0) */
 } lz_save_target;
 

@@ -43,7 +43,16 @@ typedef struct lz_tracer {
     double adc_bailout;   /* global_settings adc_bailout */
     lz_shadow_ctx shadow;
     struct lz_explain *ex; /* NULL unless --explain is recording */
+    int depth;            /* rays being traced now, straight continuations included */
+    lz_rgb ambient;       /* global ambient_light plus the lights' own ambient (issue 5) */
 } lz_tracer;
+
+/*
+ * Straight ior-1 continuations use no trace level, so a ray through very many
+ * transparent surfaces would recurse without bound; past this many nested rays
+ * (far beyond any real scene: about 1 KiB of stack each) a ray returns black.
+ */
+#define LZ_MAX_RAY_NESTING 1024
 
 /* 0 on out of memory (the area-light scratch). */
 int lz_tracer_init(lz_tracer *t, const lz_scene *s);
@@ -51,9 +60,9 @@ void lz_tracer_free(lz_tracer *t);
 
 /*
  * The interiors containing point p, as a primary ray from p starts with them
- * (section 4.4): planes and other unbounded objects first when the scene has
- * at least 3 objects (POV-Ray's Bounding_Threshold), then the others in scene
- * order.
+ * (section 4.4): below 3 objects (POV-Ray's Bounding_Threshold) in scene
+ * order; otherwise planes and other unbounded objects first, then the others
+ * in the leaf order of POV-Ray's bounding-slab tree (containers.c).
  */
 void lz_camera_interiors(const lz_scene *s, lz_vec3 p, lz_ilist *out);
 

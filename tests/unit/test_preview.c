@@ -431,6 +431,36 @@ TEST(preview_spot_fade_light)
     luz_scene_destroy(s);
 }
 
+/* A point light 4 above the floor with fade_distance 2, fade_power 1: 2/(1+4/2) = 2/3 -> 0.1 + 0.6*2/3 = 0.5. */
+TEST(preview_point_light_linear_fade)
+{
+    if (!lz_preview_have_osmesa())
+        return;
+    int mat;
+    luz_scene *s = scene_with(1, 1, 1, 0.1, 0.6, &mat);
+    luz_camera_desc cd;
+    luz_camera_desc_init(&cd);
+    cd.location = vec(0, 15, 3.5);
+    cd.look_at = vec(0, -1, 3.5);
+    cd.has_look_at = 1;
+    cd.sky = vec(0, 0, 1);
+    cd.right = vec(1, 0, 0);
+    luz_scene_set_camera(s, &cd);
+    luz_scene_add_plane(s, vec(0, 1, 0), -1, mat, NULL);
+    luz_light_desc l;
+    luz_light_desc_init(&l);
+    l.position = vec(0, 3, 3.5);
+    l.fade_distance = 2;
+    l.fade_power = 1;
+    luz_scene_add_light(s, &l, NULL);
+    float *px = preview(s, 101, 101);
+    CHECK(px != NULL);
+    if (px)
+        CHECK_NEAR(pix(px, 101, 50, 50)[0], 0.5, 1e-4);
+    free(px);
+    luz_scene_destroy(s);
+}
+
 /*
  * A checker floor (y = -1, light straight above: N.L = 1, so each square is
  * colour*(0.1 + 0.6)) seen at an angle: every pixel whose ray hits the
@@ -489,11 +519,12 @@ TEST(preview_checker_plane)
  * the mesh's silhouette at its widest vertices; their centres lie 0.00023
  * pixel outside the exact outline (checked by an exact ray-triangle test),
  * below GL's subpixel snapping (llvmpipe: 1/256 pixel), so GL covers them
- * and the tracer rightly does not.  With the checker floor: 11 of 11188,
- * those 4 plus 7 floor pixels on a square's border, where GL's perspective
- * interpolation of the texture coordinate (float) and the tracer's hit point
- * (double) fall on either side of the integer.  Everything else agrees to
- * float rounding.  Smooth meshes are not compared here: luz interpolates
+ * and the tracer rightly does not.  With the checker floor: 4 of 11188,
+ * the same 4 (earlier builds also had up to 7 floor pixels on a square's
+ * border, where GL's float interpolation of the texture coordinate and the
+ * tracer's double hit point can fall on either side of the integer; the
+ * 0.5% allowance keeps room for those).  Everything else agrees to float
+ * rounding.  Smooth meshes are not compared here: luz interpolates
  * the normal per pixel (Phong), GL the colour per vertex (Gouraud); the
  * chapter's `gouraud` tonalization (a later issue) is the strict partner
  * for GL_SMOOTH.
@@ -526,7 +557,17 @@ static void judge(int with_floor)
             }
         }
     int mat;
-    luz_scene *s = scene_with(0.9, 0.5, 0.2, 0.1, 0.6, &mat);
+    luz_scene *s = luz_scene_create();
+    {
+        luz_material_desc m;
+        luz_material_desc_init(&m);
+        m.color = (luz_color){0.9, 0.5, 0.2};
+        if (with_floor == 2) { /* see-through: fil = C*f + t, ior 1 */
+            m.filter = 0.3;
+            m.transmit = 0.4;
+        }
+        luz_scene_add_material(s, &m, &mat);
+    }
     luz_globals_desc g;
     luz_globals_desc_init(&g);
     g.background.r = 0.05;
@@ -537,8 +578,23 @@ static void judge(int with_floor)
     luz_camera_desc_init(&cd);
     cd.right = vec(4.0 / 3, 0, 0);
     luz_scene_set_camera(s, &cd);
-    CHECK_EQ(luz_scene_add_mesh(s, v, (size_t)nv, t, (size_t)nt, NULL, mat, NULL), LUZ_OK);
-    if (with_floor) {
+    float nrm[3 * (NU * (NV + 1))]; /* smooth variant: the sphere's own normals */
+    for (int i = 0; i < nv; i++) {
+        lz_vec3 n = v3_norm(v3(v[3 * i], v[3 * i + 1], v[3 * i + 2] - 5));
+        nrm[3 * i] = (float)n.x, nrm[3 * i + 1] = (float)n.y, nrm[3 * i + 2] = (float)n.z;
+    }
+    CHECK_EQ(luz_scene_add_mesh(s, v, (size_t)nv, t, (size_t)nt, with_floor == 3 ? nrm : NULL,
+                                mat, NULL),
+             LUZ_OK);
+    if (with_floor >= 2) {
+        luz_light_desc l;
+        luz_light_desc_init(&l);
+        l.kind = LUZ_LIGHT_PARALLEL;
+        l.position = vec(-100, 120, -80);
+        l.point_at = vec(0, 0, 0);
+        l.shadowless = 1; /* else the front faces would filter the light on the back ones */
+        luz_scene_add_light(s, &l, NULL);
+    } else if (with_floor) {
         luz_material_desc m;
         luz_material_desc_init(&m);
         m.checker = 1;
@@ -579,13 +635,18 @@ static void judge(int with_floor)
         fprintf(stderr, "    note: the tracer renders black (not merged yet): comparison skipped\n");
     } else {
         int covered = 0, differ = 0;
-        double maxd = 0;
+        double maxd = 0, sumd = 0;
         for (int i = 0; i < W * H; i++) {
             double d = 0;
             for (int k = 0; k < 3; k++)
                 d = fmax(d, fabs((double)gl[3 * i + k] - rt[3 * i + k]));
-            covered += fabs(rt[3 * i + 2] - 0.3) > 1e-6;
-            if (d > 1e-4) {
+            covered += fabs(rt[3 * i] - 0.05) > 1e-6 || fabs(rt[3 * i + 2] - 0.3) > 1e-6;
+            sumd += d;
+            if (with_floor == 3 && d > 0.05 && getenv("LZ_PREVIEW_VERBOSE"))
+                fprintf(stderr, "    smooth differ at (%d,%d): gl %.4f %.4f %.4f rt %.4f %.4f %.4f\n",
+                        i % W, i / W, gl[3 * i], gl[3 * i + 1], gl[3 * i + 2], rt[3 * i],
+                        rt[3 * i + 1], rt[3 * i + 2]);
+            if (d > 1e-4 && with_floor != 3) {
                 differ++;
                 if (getenv("LZ_PREVIEW_VERBOSE"))
                     fprintf(stderr, "    differ at (%d,%d): gl %.4f %.4f %.4f rt %.4f %.4f %.4f\n",
@@ -595,9 +656,17 @@ static void judge(int with_floor)
             maxd = fmax(maxd, d);
         }
         fprintf(stderr, "    measured%s: %d of %d covered pixels differ by more than 1e-4 (max %.3g)\n",
-                with_floor ? " (with floor)" : "", differ, covered, maxd);
+                with_floor == 2 ? " (see-through)" : with_floor == 3 ? " (smooth)"
+                : with_floor ? " (with floor)" : "", differ,
+                covered, maxd);
         CHECK(covered > 1000);
-        CHECK(differ <= covered / 200);
+        if (with_floor == 3) {
+            fprintf(stderr, "    measured (smooth): mean difference %.4f, max %.3g\n",
+                    sumd / covered, maxd);
+            CHECK(sumd / covered < 0.02);
+        } else {
+            CHECK(differ <= covered / 200);
+        }
     }
     luz_image_destroy(img);
     free(gl);
@@ -723,4 +792,34 @@ TEST(preview_save_file_writes_the_image)
     remove(path);
     lz_save_target bad = {"/nonexistent-dir/x.png", 8, 0};
     CHECK(lz_save_file(&bad, rgb, 2, 1, msg, sizeof msg) != 0);
+}
+
+/*
+ * A see-through flat mesh (filter 0.3, transmit 0.4, ior 1): POV-Ray gives
+ * local_front + fil*(local_back + fil*background) along each ray (section
+ * 2.3); GL draws back faces then front faces as dst*fil + local.
+ * Measured: 9 of 3176 covered pixels differ: the 4 silhouette pixels above
+ * and 5 whose centre lies on an edge between two back faces (a different
+ * face behind, so a different colour seen through).
+ */
+TEST(preview_matches_tracer_see_through_mesh)
+{
+    if (lz_preview_have_osmesa())
+        judge(2);
+}
+
+/*
+ * Smooth normals: luz interpolates the normal per pixel (Phong shading), GL
+ * the vertex colours (Gouraud), so they differ inside faces; informative,
+ * with a loose bound on the mean.  Measured on this coarse 16x8 sphere:
+ * mean 0.011 per pixel, 44 of 3176 pixels off by more than 0.05 (max 0.44),
+ * all near the outline, where the interpolated normal turns away from the
+ * viewer and luz flips it per pixel (section 2.0), leaving ambient-only
+ * specks that per-vertex lighting cannot have.  The strict partner for
+ * GL_SMOOTH is the chapter's `gouraud` tonalization (a later issue).
+ */
+TEST(preview_smooth_mesh_close_to_tracer)
+{
+    if (lz_preview_have_osmesa())
+        judge(3);
 }

@@ -7,6 +7,7 @@
  * the interior list, straight ior-1 continuation, thread-count determinism
  * and cancelling through the progress callback.  Scenes are built by hand.
  */
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -134,6 +135,23 @@ TEST(trace_local_ambient_diffuse)
     CHECK_NEAR(c.r, 0.7, 1e-12);
     CHECK_NEAR(c.g, 0.35, 1e-12);
     CHECK_NEAR(c.b, 0.175, 1e-12);
+    lz_scene_free(s);
+}
+
+TEST(trace_per_light_ambient)
+{
+    /* ambient_light <0.5,1,1> plus a light's own ambient 0.25: C * 0.1 * (0.75, 1.25, 1.25). */
+    lz_scene *s = lz_scene_new();
+    lz_object *o = sphere(s, v3(0, 0, 5), 1);
+    set_colour(o, 1, 1, 1, 0, 0);
+    o->texture->finish.diffuse = 0;
+    lz_light *l = point_light(s, v3(0, 0, 0));
+    l->ambient = rgb(0.25, 0.25, 0.25);
+    s->globals.ambient_light = rgb(0.5, 1, 1);
+    CHECK(lz_scene_commit(s, 1));
+    lz_rgb c = trace_from(s, v3(0, 0, 0), v3(0, 0, 1));
+    CHECK_NEAR(c.r, 0.075, 1e-12);
+    CHECK_NEAR(c.g, 0.125, 1e-12);
     lz_scene_free(s);
 }
 
@@ -338,6 +356,33 @@ TEST(trace_relative_ior_single_and_nested)
     lz_scene_free(s);
 }
 
+TEST(trace_camera_interiors_slab_tree_order)
+{
+    /* Scene order B, A, C; POV-Ray's slab tree (3 objects: one leaf, sorted by box centre on
+     * the axis find_axis picks, x here) orders them A (x 0), B (x 1), C.  The camera is inside
+     * A and B, so the list is [A, B]: hitting B from inside gives n = ior_B/ior_B = 1, F = 0,
+     * only B's emission.  Scene order [B, A] would give n = 1.2/1.5 and a reflection. */
+    lz_scene *s = lz_scene_new();
+    lz_object *b = sphere(s, v3(1, 0, 0), 2);
+    lz_object *a = sphere(s, v3(0, 0, 0), 10);
+    sphere(s, v3(100, 100, 100), 1);
+    dark(b);
+    set_colour(b, 1, 1, 1, 0, 0);
+    b->texture->finish.emission = rgb(1, 1, 1);
+    b->texture->finish.refl_fresnel = 1;
+    b->texture->finish.refl_max = rgb(1, 1, 1);
+    b->interior->ior = 1.5;
+    a->interior->ior = 1.2;
+    CHECK(lz_scene_commit(s, 1));
+    lz_ilist il;
+    lz_camera_interiors(s, v3(0, 0, 0), &il);
+    CHECK_EQ(il.n, 2);
+    CHECK(il.v[0] == a->interior);
+    CHECK(il.v[1] == b->interior);
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(1, 0, 0)).r, 1.0, 1e-12);
+    lz_scene_free(s);
+}
+
 /* ---- refraction ---- */
 
 TEST(trace_snell_direction)
@@ -461,6 +506,23 @@ TEST(trace_conserve_energy_and_filter)
     lz_scene_free(s);
 }
 
+TEST(trace_many_straight_crossings_bounded)
+{
+    /* 2000 transmit-1 spheres along the axis: 4000 straight continuations, no level used.
+     * The nesting cap returns black instead of overflowing the stack. */
+    lz_scene *s = lz_scene_new();
+    for (int i = 0; i < 2000; i++) {
+        lz_object *o = sphere(s, v3(0, 0, 5 + 3 * i), 1);
+        dark(o);
+        set_colour(o, 1, 1, 1, 0, 1);
+    }
+    lz_colour bg = {1, 1, 1, 0, 0};
+    s->globals.background = bg;
+    CHECK(lz_scene_commit(s, 1));
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, 0, 0);
+    lz_scene_free(s);
+}
+
 /* ---- rendering ---- */
 
 static lz_scene *render_scene(void)
@@ -555,12 +617,16 @@ static int stop_at_first(void *user, int rows, int total)
     return 1;
 }
 
+static pthread_t caller;
+
 static int count_calls(void *user, int rows, int total)
 {
     int *n = user;
     n[0]++;
+    CHECK(rows >= n[1]); /* rows only grow */
     n[1] = rows;
-    (void)total;
+    CHECK_EQ(total, 96);
+    CHECK(pthread_equal(pthread_self(), caller)); /* only ever on the calling thread */
     return 0;
 }
 
@@ -572,7 +638,8 @@ TEST(trace_cancel_via_progress)
     p.width = 64;
     p.height = 96;
     float *px = calloc(3 * 64 * 96, sizeof(float));
-    for (int threads = 1; threads <= 2; threads++) {
+    caller = pthread_self();
+    for (int threads = 1; threads <= 3; threads++) {
         int calls = 0;
         p.threads = threads;
         p.progress = stop_at_first;
