@@ -135,7 +135,7 @@ run_one() {
     fi
 
     # The luz side.
-    xc_render_luz "$scene" "$base.luz.ppm" "$w" "$h" "$base.luz.log"
+    xc_render_luz "$scene" "$base.luz.ppm" "$w" "$h" "$base.luz.log" "$popts"
     luz_st=$?
     luz_ms=$XC_MS
     if [ $luz_st -ne 0 ]; then

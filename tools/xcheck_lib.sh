@@ -84,10 +84,18 @@ xc_render_pov() {
     return $_st
 }
 
-# xc_render_luz SCENE OUT W H LOG: luz's equivalent command line (16-bit linear PPM).
+# xc_render_luz SCENE OUT W H LOG [OPTS]: luz's equivalent command line (16-bit linear PPM).
 # Sets XC_MS; returns luz's exit status (127 if the binary is missing).
 xc_render_luz() {
-    _sc=$1 _out=$2 _w=$3 _h=$4 _log=$5
+    _sc=$1 _out=$2 _w=$3 _h=$4 _log=$5 _opts=${6:--}
+    # The manifest's anti-aliasing options (+A[T], -A, +R N, +J/-J) mean the same to luz,
+    # so they go to both renderers; the others are POV-Ray's alone.
+    _extra=
+    if [ "$_opts" != "-" ]; then
+        for _o in $(echo "$_opts" | tr ',' ' '); do
+            case $_o in +A* | -A | +R* | +J | -J) _extra="$_extra $_o" ;; esac
+        done
+    fi
     rm -f "$_out"
     if [ ! -x "$LUZ" ]; then
         echo "luz binary '$LUZ' not found (run make)" >"$_log"
@@ -95,8 +103,9 @@ xc_render_luz() {
         return 127
     fi
     _t0=$(xc_now_ms)
-    "$LUZ" "$_sc" -o "$_out" -W "$_w" -H "$_h" --bits 16 --linear -q -t "$LUZ_THREADS" </dev/null \
-        >"$_log" 2>&1
+    # shellcheck disable=SC2086
+    "$LUZ" "$_sc" -o "$_out" -W "$_w" -H "$_h" --bits 16 --linear -q -t "$LUZ_THREADS" $_extra \
+        </dev/null >"$_log" 2>&1
     _st=$?
     _t1=$(xc_now_ms)
     XC_MS=$((_t1 - _t0))
