@@ -108,7 +108,7 @@ static int camera_item(pz *P, cam_items *it, const pz_tok *kw)
 pz_camera *pz_parse_camera(pz *P, const pz_camera *base)
 {
     pz_tok open = *pz_expect(P, '{', "after 'camera'");
-    pz_camera *c = pz_alloc(P, sizeof *c);
+    pz_camera *c = pz_alloc_obj(P, sizeof *c);
     if (base) {
         *c = *base;
     } else {

@@ -30,7 +30,7 @@ int pz_is_object_kw(int kw)
 
 pz_obj *pz_new_obj(pz *P, pz_okind kind, const pz_tok *at)
 {
-    pz_obj *o = pz_alloc(P, sizeof *o);
+    pz_obj *o = pz_alloc_obj(P, sizeof *o);
     o->kind = kind;
     o->o.xform = lz_xform_identity();
     o->o.pos.file = at->file;
@@ -47,7 +47,7 @@ static lz_texture *tex_copy(pz *P, const lz_texture *t)
 {
     if (!t)
         return NULL;
-    lz_texture *c = pz_alloc(P, sizeof *c);
+    lz_texture *c = pz_alloc_obj(P, sizeof *c);
     *c = *t;
     return c;
 }
@@ -56,21 +56,21 @@ static lz_interior *int_copy(pz *P, const lz_interior *i)
 {
     if (!i)
         return NULL;
-    lz_interior *c = pz_alloc(P, sizeof *c);
+    lz_interior *c = pz_alloc_obj(P, sizeof *c);
     *c = *i;
     return c;
 }
 
 pz_obj *pz_obj_copy(pz *P, const pz_obj *o)
 {
-    pz_obj *c = pz_alloc(P, sizeof *c);
+    pz_obj *c = pz_alloc_obj(P, sizeof *c);
     *c = *o;
     c->o.texture = tex_copy(P, o->o.texture);
     c->o.interior = int_copy(P, o->o.interior);
     c->tex = tex_copy(P, o->tex);
     c->interior = int_copy(P, o->interior);
     if (o->kind == PO_GROUP && o->nkids) {
-        c->kids = pz_alloc(P, (size_t)o->nkids * sizeof *c->kids);
+        c->kids = pz_alloc_obj(P, (size_t)o->nkids * sizeof *c->kids);
         c->capkids = o->nkids;
         for (int i = 0; i < o->nkids; i++)
             c->kids[i] = pz_obj_copy(P, o->kids[i]);
@@ -112,7 +112,7 @@ static void push_kid(pz *P, pz_obj *g, pz_obj *k)
 {
     if (g->nkids == g->capkids) {
         int ncap = g->capkids ? g->capkids * 2 : 8;
-        pz_obj **n = pz_alloc(P, (size_t)ncap * sizeof *n);
+        pz_obj **n = pz_alloc_obj(P, (size_t)ncap * sizeof *n);
         if (g->nkids)
             memcpy(n, g->kids, (size_t)g->nkids * sizeof *n);
         g->kids = n;
@@ -213,7 +213,7 @@ static lz_texture *target_texture(pz *P, pz_obj *ob, const pz_tok *kw)
         pz_fatal_at(P, kw, "'%.*s' cannot be used on a light_source", kw->len, kw->s);
     lz_texture **slot = texture_slot(ob);
     if (!*slot) {
-        *slot = pz_alloc(P, sizeof **slot);
+        *slot = pz_alloc_obj(P, sizeof **slot);
         **slot = P->deftex;
     }
     return *slot;
@@ -325,7 +325,7 @@ static int object_mod(pz *P, pz_obj *ob, const pz_tok *kw)
         lz_interior **slot = ob->kind == PO_GROUP ? &ob->interior : &ob->o.interior;
         pz_tok open = *pz_expect(P, '{', "after 'interior'");
         if (!*slot) {
-            *slot = pz_alloc(P, sizeof **slot);
+            *slot = pz_alloc_obj(P, sizeof **slot);
             lz_interior_default(*slot);
         }
         pz_parse_interior_body(P, *slot);

@@ -82,13 +82,19 @@ static void statement(pz *P, const pz_tok *t)
     char b[64];
     if (t->type == TK_KW) {
         if (pz_is_object_kw(t->kw)) {
+            P->temp = 1; /* the prototypes only live until they are in the scene */
             pz_emit(P, pz_parse_object(P, t));
+            P->temp = 0;
+            pz_temp_reset(P);
             return;
         }
         switch (t->kw) {
         case KW_camera: {
+            P->temp = 1;
             pz_camera *c = pz_parse_camera(P, NULL);
             pz_camera_store(P, c);
+            P->temp = 0;
+            pz_temp_reset(P);
             return;
         }
         case KW_background: parse_background(P); return;

@@ -13,8 +13,8 @@
  * and a macro call is a re-reading of the macro's body text.
  *
  * Memory: everything the parse needs (symbols, values, object prototypes)
- * lives in an arena that is freed in one go at the end, so an error can
- * leave by longjmp without leaking.  Only mesh arrays go straight into the
+ * lives in arenas that are freed in one go at the end, so an error can
+ * leave by longjmp without leaking (see pz_alloc_obj for the second one).  Only mesh arrays go straight into the
  * scene's lz_mesh (the scene owns them even when the parse fails).
  */
 #ifndef LZ_PARSER_PSTATE_H
@@ -181,6 +181,8 @@ typedef struct pz {
     int nerrors;
 
     pz_chunk *arena;
+    pz_chunk *tmp_arena; /* objects of the current top-level statement (see pz_alloc_obj) */
+    int temp;            /* 1: pz_alloc_obj uses tmp_arena */
     pz_src *srcs;
     const char *main_dir;
 
@@ -216,6 +218,16 @@ typedef struct pz {
 
 /* ---- arena.c / symtab.c ---- */
 void *pz_alloc(pz *P, size_t size);
+/*
+ * For object prototypes, textures, interiors and cameras: from the
+ * statement arena while a top-level statement is parsed (P->temp), which is
+ * reset once the statement's objects are in the scene, so a #for loop that
+ * places a million spheres does not keep a million prototypes.  Anything
+ * that can outlive the statement (#declare values, macro arguments) is
+ * parsed with P->temp = 0.
+ */
+void *pz_alloc_obj(pz *P, size_t size);
+void pz_temp_reset(pz *P);
 char *pz_strndup(pz *P, const char *s, size_t n);
 void pz_arena_free(pz *P);
 pz_sym *pz_lookup(pz *P, const char *name, int len);

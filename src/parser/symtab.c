@@ -14,10 +14,10 @@
 
 #define CHUNK_SIZE ((size_t)1 << 20)
 
-void *pz_alloc(pz *P, size_t size)
+static void *chunk_alloc(pz *P, pz_chunk **head, size_t size)
 {
     size = (size + 15) & ~(size_t)15;
-    pz_chunk *c = P->arena;
+    pz_chunk *c = *head;
     if (!c || c->size - c->used < size) {
         size_t cs = size > CHUNK_SIZE / 4 ? size + sizeof(pz_chunk) + 16 : CHUNK_SIZE;
         pz_chunk *n = malloc(cs);
@@ -31,7 +31,7 @@ void *pz_alloc(pz *P, size_t size)
             c->next = n;
         } else {
             n->next = c;
-            P->arena = n;
+            *head = n;
         }
         c = n;
     }
@@ -39,6 +39,38 @@ void *pz_alloc(pz *P, size_t size)
     c->used += size;
     memset(r, 0, size);
     return r;
+}
+
+void *pz_alloc(pz *P, size_t size) { return chunk_alloc(P, &P->arena, size); }
+
+void *pz_alloc_obj(pz *P, size_t size)
+{
+    return chunk_alloc(P, P->temp ? &P->tmp_arena : &P->arena, size);
+}
+
+static void free_chunks(pz_chunk *c)
+{
+    while (c) {
+        pz_chunk *n = c->next;
+        free(c);
+        c = n;
+    }
+}
+
+void pz_temp_reset(pz *P)
+{
+    pz_chunk *c = P->tmp_arena;
+    if (!c)
+        return;
+    /* keep the newest chunk if it is a normal one, free the rest */
+    if (c->size == CHUNK_SIZE) {
+        free_chunks(c->next);
+        c->next = NULL;
+        c->used = (sizeof(pz_chunk) + 15) & ~(size_t)15;
+    } else {
+        free_chunks(c);
+        P->tmp_arena = NULL;
+    }
 }
 
 char *pz_strndup(pz *P, const char *s, size_t n)
@@ -51,13 +83,9 @@ char *pz_strndup(pz *P, const char *s, size_t n)
 
 void pz_arena_free(pz *P)
 {
-    pz_chunk *c = P->arena;
-    while (c) {
-        pz_chunk *n = c->next;
-        free(c);
-        c = n;
-    }
-    P->arena = NULL;
+    free_chunks(P->arena);
+    free_chunks(P->tmp_arena);
+    P->arena = P->tmp_arena = NULL;
 }
 
 static unsigned hash(const char *s, int len)

@@ -399,7 +399,7 @@ void pz_parse_texture_body(pz *P, lz_texture *tx)
 lz_texture *pz_texture_block(pz *P)
 {
     pz_tok open = *pz_expect(P, '{', "after 'texture'");
-    lz_texture *t = pz_alloc(P, sizeof *t);
+    lz_texture *t = pz_alloc_obj(P, sizeof *t);
     *t = P->deftex; /* a new texture starts as the default texture (#default) */
     pz_parse_texture_body(P, t);
     pz_close(P, &open, "texture");
@@ -448,7 +448,7 @@ void pz_parse_interior_body(pz *P, lz_interior *in)
 lz_interior *pz_interior_block(pz *P)
 {
     pz_tok open = *pz_expect(P, '{', "after 'interior'");
-    lz_interior *in = pz_alloc(P, sizeof *in);
+    lz_interior *in = pz_alloc_obj(P, sizeof *in);
     lz_interior_default(in);
     pz_parse_interior_body(P, in);
     pz_close(P, &open, "interior");

@@ -306,7 +306,19 @@ static pz_value identifier_rvalue(pz *P, pz_sym *s, int *done)
     return *v;
 }
 
+static pz_value rvalue(pz *P);
+
+/* A value that may be stored (in a symbol): never in the statement arena. */
 pz_value pz_rvalue(pz *P)
+{
+    int save = P->temp;
+    P->temp = 0;
+    pz_value v = rvalue(P);
+    P->temp = save;
+    return v;
+}
+
+static pz_value rvalue(pz *P)
 {
     const pz_tok *t = pz_peek(P);
     if (t->type == TK_IDENT) {
