@@ -632,3 +632,25 @@ TEST(parser_seed_rand)
     CHECK_NEAR(pt_radius(&r, 4), 2, 0);
     pt_free(&r);
 }
+
+TEST(parser_many_instances)
+{
+    /* every statement's prototypes are dropped once they are in the scene;
+     * the declared values they were copied from must survive that */
+    pt_result r;
+    pt_parse(&r, "#declare T = texture { pigment { rgb <0.25, 0.5, 1> } }\n"
+                 "#declare U = union { sphere { 0, 1 } sphere { x, 2 texture { T } } }\n"
+                 "#for (I, 1, 3000) object { U translate y*I } #end\n"
+                 "object { U pigment { rgb 0.5 } }\n");
+    PT_OK(&r);
+    CHECK_EQ(r.s->nobjects, 6002);
+    lz_object *o = r.s->objects[5999];
+    CHECK_NEAR(o->u.sphere.radius, 2, 0);
+    CHECK_NEAR(o->texture->pigment.colour[0].g, 0.5, 0);
+    lz_vec3 q = lz_xform_point(&o->xform, v3(0, 0, 0));
+    CHECK_NEAR(q.y, 3000, 0);
+    CHECK(r.s->objects[5998]->texture == NULL);
+    CHECK_NEAR(r.s->objects[6000]->texture->pigment.colour[0].r, 0.5, 0);
+    CHECK_NEAR(r.s->objects[6001]->texture->pigment.colour[0].r, 0.25, 0);
+    pt_free(&r);
+}
