@@ -702,7 +702,7 @@ static void dir_declare(pz *P, const pz_tok *d, int local)
     int braced = first->type == TK_KW &&
                  (pz_is_object_kw(first->kw) || first->kw == KW_texture || first->kw == KW_pigment ||
                   first->kw == KW_finish || first->kw == KW_interior || first->kw == KW_camera ||
-                  first->kw == KW_transform || first->kw == KW_array);
+                  first->kw == KW_transform || first->kw == KW_array || first->kw == KW_material);
     int save = P->hold_frame;
     if (!braced)
         P->hold_frame = frame;

@@ -247,21 +247,18 @@ static void set_texture(pz *P, lz_texture **slot, const pz_tok *kw)
 
 static void material(pz *P, pz_obj *ob, const pz_tok *kw)
 {
-    pz_tok open = *pz_expect(P, '{', "after 'material'");
-    for (;;) {
-        pz_tok t = *pz_next(P);
-        if (t.type == TK_KW && t.kw == KW_texture) {
-            set_texture(P, texture_slot(ob), &t);
-        } else if (t.type == TK_KW && t.kw == KW_interior) {
-            lz_interior **slot = ob->kind == PO_GROUP ? &ob->interior : &ob->o.interior;
-            *slot = pz_interior_block(P);
-        } else {
-            pz_unget(P);
-            break;
-        }
+    pz_tok at = *pz_peek(P);
+    pz_material *m = pz_material_block(P);
+    lz_texture **slot = texture_slot(ob);
+    if (m->tex) {
+        if (*slot && !texture_opaque(m->tex))
+            pz_fatal_at(P, &at, "layered textures (a second, transparent texture on one object) "
+                                "are not supported by luz");
+        *slot = m->tex;
     }
+    if (m->interior)
+        *(ob->kind == PO_GROUP ? &ob->interior : &ob->o.interior) = m->interior;
     (void)kw;
-    pz_close(P, &open, "material");
 }
 
 static unsigned flag_of(int kw)

@@ -68,7 +68,8 @@ typedef enum pz_vtype {
     PV_CAMERA,
     PV_TRANSFORM,
     PV_ARRAY,
-    PV_MACRO
+    PV_MACRO,
+    PV_MATERIAL
 } pz_vtype;
 
 typedef struct pz_value {
@@ -84,6 +85,12 @@ typedef struct pz_array {
     size_t count;
     pz_value *elems;
 } pz_array;
+
+/* material { texture interior }: either may be NULL. */
+typedef struct pz_material {
+    lz_texture *tex;
+    lz_interior *interior;
+} pz_material;
 
 /* Camera state before the final vectors are computed (section 1). */
 typedef struct pz_camera {
@@ -323,6 +330,7 @@ void pz_parse_texture_body(pz *P, lz_texture *t);
 void pz_parse_interior_body(pz *P, lz_interior *in);
 lz_texture *pz_texture_block(pz *P);   /* after the keyword: { ... } */
 lz_interior *pz_interior_block(pz *P);
+pz_material *pz_material_block(pz *P);
 void pz_pigment_block(pz *P, lz_pigment *pg);
 void pz_finish_block(pz *P, lz_finish *f);
 lz_colour pz_round_colour(lz_colour c);

@@ -454,3 +454,46 @@ lz_interior *pz_interior_block(pz *P)
     pz_close(P, &open, "interior");
     return in;
 }
+
+/* ---- material ---- */
+
+pz_material *pz_material_block(pz *P)
+{
+    pz_tok open = *pz_expect(P, '{', "after 'material'");
+    pz_material *m = pz_alloc_obj(P, sizeof *m);
+    const pz_tok *t = pz_peek(P);
+    if (t->type == TK_IDENT) {
+        pz_tok id = *pz_next(P);
+        const pz_value *v = pz_ident_lookup(P, &id);
+        if (!v)
+            pz_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
+        if (v->type != PV_MATERIAL)
+            pz_fatal_at(P, &id, "wrong type: '%.*s' is not a material", id.len, id.s);
+        const pz_material *src = v->ptr;
+        if (src->tex) {
+            m->tex = pz_alloc_obj(P, sizeof *m->tex);
+            *m->tex = *src->tex;
+        }
+        if (src->interior) {
+            m->interior = pz_alloc_obj(P, sizeof *m->interior);
+            *m->interior = *src->interior;
+        }
+    }
+    for (;;) {
+        pz_tok kw = *pz_next(P);
+        lz_xform x;
+        if (kw.type == TK_KW && kw.kw == KW_texture) {
+            m->tex = pz_texture_block(P);
+        } else if (kw.type == TK_KW && kw.kw == KW_interior) {
+            m->interior = pz_interior_block(P);
+        } else if (pz_parse_transform_item(P, &kw, &x)) {
+            if (m->tex)
+                pz_texture_transform(m->tex, &x);
+        } else {
+            pz_unget(P);
+            break;
+        }
+    }
+    pz_close(P, &open, "material");
+    return m;
+}

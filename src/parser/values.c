@@ -359,6 +359,9 @@ static pz_value rvalue(pz *P)
         case KW_interior:
             pz_next(P);
             return boxed(PV_INTERIOR, pz_interior_block(P));
+        case KW_material:
+            pz_next(P);
+            return boxed(PV_MATERIAL, pz_material_block(P));
         case KW_camera: {
             pz_next(P);
             return boxed(PV_CAMERA, pz_parse_camera(P, NULL));

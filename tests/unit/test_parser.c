@@ -654,3 +654,18 @@ TEST(parser_many_instances)
     CHECK_NEAR(r.s->objects[6001]->texture->pigment.colour[0].r, 0.25, 0);
     pt_free(&r);
 }
+
+TEST(parser_material)
+{
+    pt_result r;
+    pt_parse(&r, "#declare M = material { texture { pigment { rgbf <1, 1, 1, 0.9> } } interior { ior 1.5 } }\n"
+                 "sphere { 0, 1 material { M } }\n"
+                 "sphere { 0, 1 material { texture { pigment { checker } } interior { ior 1.33 } scale 2 } }\n");
+    PT_OK(&r);
+    CHECK(r.s->objects[0]->texture->pigment.colour[0].f == (double)0.9f);
+    CHECK_NEAR(r.s->objects[0]->interior->ior, 1.5, 0);
+    CHECK_NEAR(r.s->objects[1]->interior->ior, 1.33, 0);
+    lz_vec3 q = lz_xform_point(&r.s->objects[1]->texture->pigment.pattern, v3(1, 0, 0));
+    CHECK_NEAR(q.x, 2, 0);
+    pt_free(&r);
+}
