@@ -585,7 +585,13 @@ void pz_call_macro(pz *P, const pz_tok *name, pz_macro *m)
         s->ref = refs[i];
     }
     pz_push_frame(P, m->src, m->body, m->line, m->line_start, FR_MACRO);
-    P->frames[P->nframes - 1].scope_base = P->nscopes - 1;
+    pz_frame *f = &P->frames[P->nframes - 1];
+    f->scope_base = P->nscopes - 1;
+    f->call_file = name->file;
+    f->call_line = name->line;
+    f->call_col = name->col;
+    f->macro_name = m->name;
+    f->macro_len = m->namelen;
     push_cond(P, CK_MACRO, name);
 }
 

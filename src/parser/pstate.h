@@ -159,6 +159,8 @@ typedef struct pz_frame {
     pz_fkind kind;
     int scope_base;  /* nscopes to restore when the frame ends */
     int cond_base;   /* nconds at entry */
+    const char *call_file; int call_line, call_col; /* macro: where it was called */
+    const char *macro_name; int macro_len;
 } pz_frame;
 
 typedef enum pz_ckind { CK_IF, CK_ELSE, CK_SWITCH, CK_WHILE, CK_FOR, CK_MACRO } pz_ckind;

@@ -31,12 +31,24 @@ static void vadd(pz *P, luz_severity sev, const pz_tok *t, const char *fmt, va_l
     lz_diag_addv(P->diag, sev, t->file, t->line, t->col, fmt, ap);
 }
 
+/* After an error inside macros: where each of them was called from. */
+static void macro_context(pz *P)
+{
+    for (int i = P->nframes - 1; i > 0; i--) {
+        const pz_frame *f = &P->frames[i];
+        if (f->kind == FR_MACRO)
+            lz_diag_add(P->diag, LUZ_SEVERITY_NOTE, f->call_file, f->call_line, f->call_col,
+                        "in macro '%.*s' called here", f->macro_len, f->macro_name);
+    }
+}
+
 void pz_fatal_at(pz *P, const pz_tok *t, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
     vadd(P, LUZ_SEVERITY_ERROR, t, fmt, ap);
     va_end(ap);
+    macro_context(P);
     P->nerrors++;
     longjmp(P->fail, 1);
 }
@@ -47,6 +59,7 @@ void pz_error_at(pz *P, const pz_tok *t, const char *fmt, ...)
     va_start(ap, fmt);
     vadd(P, LUZ_SEVERITY_ERROR, t, fmt, ap);
     va_end(ap);
+    macro_context(P);
     if (++P->nerrors >= PZ_MAX_ERRORS)
         pz_fatal_at(P, t, "too many errors, giving up");
 }

@@ -105,6 +105,11 @@ TEST(parser_error_directives)
     EXPECT_ERROR("#else\n", "t.pov:1:1: error: #else without #if");
     EXPECT_ERROR("#macro M(A, B) A #end\nsphere { 0, M(1) }", "t.pov:2:13: error: macro 'M' takes 2 parameters, 1 given");
     EXPECT_ERROR("#error \"stop here\"\n", "t.pov:1:1: error: #error: stop here");
+    pt_result r;
+    pt_parse(&r, "#macro Bad(A)\n  A + Oops\n#end\nsphere { 0, Bad(1) }\n");
+    CHECK_CONTAINS(r.first, "t.pov:2:7: error: unknown identifier 'Oops'");
+    CHECK_CONTAINS(r.all, "t.pov:4:13: note: in macro 'Bad' called here");
+    pt_free(&r);
     EXPECT_ERROR("#fopen F \"x\" read\n", "t.pov:1:1: error: '#fopen' is not supported by luz");
     EXPECT_ERROR("#frobnicate\n", "t.pov:1:1: error: unknown directive '#frobnicate'");
     EXPECT_ERROR("#declare sphere = 1;", "t.pov:1:10: error: 'sphere' is a keyword and cannot be declared");
