@@ -24,6 +24,9 @@ typedef struct cli_options {
     int bits, bits_given, linear, quiet;
     int explain, explain_x, explain_y;
     int antialias, aa_depth, jitter;
+    int preview_gl, window, watch;
+    int exr_float, exr_compression;
+    unsigned layers;
     double aa_threshold;
     const char *include_dirs[MAX_INCLUDE_DIRS];
     size_t ninclude;
@@ -43,6 +46,11 @@ static void usage(FILE *f)
           "                   default: the scene's name with .png (luz.png for the default scene)\n"
           "  --bits N         8 (default) or 16 bits a channel, PNG and PPM only\n"
           "  --linear         write linear values (POV-Ray's File_Gamma=1.0) instead of sRGB\n"
+          "  .exr output (builds with OpenEXR): linear half floats, unclamped;\n"
+          "  --float          32-bit floats instead of half\n"
+          "  --exr-compression zip|piz|none   (default zip)\n"
+          "  --layers LIST    extra EXR layers, comma-separated: depth, normal, albedo,\n"
+          "                   illuminance, object\n"
           "\n"
           "Image:\n"
           "  -W N, -H N       width and height in pixels (default 640x480; +W640 +H480 also work)\n"
@@ -57,6 +65,14 @@ static void usage(FILE *f)
           "  -t N             threads (0 or absent: all cores); the image is the same for any N\n"
           "  -q               quiet: no progress or information (errors and warnings still shown)\n"
           "  --explain X,Y    print the ray tree of pixel X,Y (0-based from the top-left) and exit\n"
+          "\n"
+          "OpenGL (optional; see luz --version for what this build has):\n"
+          "  --preview-gl     rasterise the scene with OpenGL (OSMesa, offscreen) instead of\n"
+          "                   ray tracing: local lighting with Gouraud shading only, so no\n"
+          "                   shadows, reflection or refraction\n"
+          "  --window         show the render in a window as it fills in; R re-render,\n"
+          "                   S save to the output file, Q/Esc quit, drag to orbit the camera\n"
+          "  --watch          with --window: re-render when the scene file changes\n"
           "  --help           this text\n"
           "  --version        the version\n"
           "\n"
@@ -114,6 +130,26 @@ static int ends_with(const char *s, const char *suffix)
     return 1;
 }
 
+/* "depth,normal" -> layer bits; 0 on an unknown name. */
+static int parse_layers(const char *list, unsigned *mask)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", list);
+    *mask = 0;
+    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+        int found = 0;
+        for (int k = 0; k < LUZ_LAYER_COUNT; k++) {
+            if (strcmp(tok, luz_layer_name((luz_layer)k)) == 0) {
+                *mask |= 1u << k;
+                found = 1;
+            }
+        }
+        if (!found)
+            return 0;
+    }
+    return *mask != 0;
+}
+
 /* Returns -1 to go on, else an exit status. */
 static int parse_args(int argc, char **argv, cli_options *o)
 {
@@ -138,7 +174,34 @@ static int parse_args(int argc, char **argv, cli_options *o)
             return EXIT_OK;
         } else if (strcmp(a, "--version") == 0) {
             printf("luz %s\n", luz_version_string());
+            printf("optional features: openexr %s, osmesa %s, glfw %s\n",
+                   luz_has_feature("openexr") ? "yes" : "no",
+                   luz_has_feature("osmesa") ? "yes" : "no",
+                   luz_has_feature("glfw") ? "yes" : "no");
             return EXIT_OK;
+        } else if (strcmp(a, "--float") == 0) {
+            o->exr_float = 1;
+        } else if (strcmp(a, "--exr-compression") == 0) {
+            NEED_ARG();
+            if (strcmp(next, "zip") == 0)
+                o->exr_compression = LUZ_EXR_ZIP;
+            else if (strcmp(next, "piz") == 0)
+                o->exr_compression = LUZ_EXR_PIZ;
+            else if (strcmp(next, "none") == 0)
+                o->exr_compression = LUZ_EXR_NONE;
+            else
+                return usage_error("--exr-compression takes zip, piz or none, not '%s'", next);
+        } else if (strcmp(a, "--layers") == 0) {
+            NEED_ARG();
+            if (!parse_layers(next, &o->layers))
+                return usage_error("--layers takes a comma-separated list of depth, normal, "
+                                   "albedo, illuminance, object, not '%s'", next);
+        } else if (strcmp(a, "--preview-gl") == 0) {
+            o->preview_gl = 1;
+        } else if (strcmp(a, "--window") == 0) {
+            o->window = 1;
+        } else if (strcmp(a, "--watch") == 0) {
+            o->watch = 1;
         } else if (strcmp(a, "-o") == 0) {
             NEED_ARG();
             o->output = next;
@@ -214,6 +277,19 @@ static int parse_args(int argc, char **argv, cli_options *o)
                 o->explain_y, o->width, o->height);
         return EXIT_USAGE;
     }
+    int exr = o->output && ends_with(o->output, ".exr");
+    if ((o->layers || o->exr_float || o->exr_compression) && !exr)
+        return usage_error("%s", "--layers, --float and --exr-compression need an .exr output (-o FILE.exr)");
+    if (exr && o->bits_given && o->bits == 8)
+        return usage_error("%s", "EXR stores half or float values: --bits 8 does not apply");
+    if (o->layers && o->preview_gl)
+        return usage_error("%s", "--layers needs a ray-traced render, not --preview-gl");
+    if (o->watch && !o->window)
+        return usage_error("%s", "--watch needs --window");
+    if (o->window && (o->preview_gl || o->explain))
+        return usage_error("%s", "--window cannot be combined with --preview-gl or --explain");
+    if (o->watch && !o->scene)
+        return usage_error("%s", "--watch needs a scene file");
     if (o->output && o->bits_given && ends_with(o->output, ".pfm"))
         return usage_error("--bits does not apply to '%s': PFM is always 32-bit float",
                            o->output);
@@ -333,9 +409,28 @@ int main(int argc, char **argv)
     ropt.aa_threshold = o.aa_threshold;
     ropt.aa_depth = o.aa_depth;
     ropt.jitter = o.jitter;
+    ropt.layers = o.layers;
 
     if (o.explain) {
         ls = luz_scene_explain_pixel(scene, &ropt, o.explain_x, o.explain_y, write_stdout, NULL);
+        if (ls != LUZ_OK)
+            fprintf(stderr, "luz: %s\n", luz_scene_last_error(scene));
+        else
+            rc = EXIT_OK;
+        goto done;
+    }
+
+    if (o.window) {
+        luz_window_options wo;
+        luz_window_options_init(&wo);
+        wo.render = ropt;
+        wo.title = o.scene ? o.scene : "luz (default scene)";
+        wo.save_path = output;
+        wo.save_bits = o.bits_given ? o.bits : 0;
+        wo.save_linear = o.linear;
+        wo.watch_path = o.watch ? o.scene : NULL;
+        wo.watch_parse = &popt;
+        ls = luz_window_run(scene, &wo);
         if (ls != LUZ_OK)
             fprintf(stderr, "luz: %s\n", luz_scene_last_error(scene));
         else
@@ -354,7 +449,7 @@ int main(int argc, char **argv)
     lz_progress_init(&bar, o.width, !o.quiet);
     ropt.progress = bar.enabled ? on_progress : cancel_only;
     ropt.progress_user = &bar;
-    ls = luz_render(scene, &ropt, img);
+    ls = o.preview_gl ? luz_render_preview_gl(scene, &ropt, img) : luz_render(scene, &ropt, img);
     lz_progress_finish(&bar, ls == LUZ_OK);
     if (ls == LUZ_ERR_CANCELLED || interrupted) {
         fprintf(stderr, "luz: interrupted; %s was not written\n", output);
@@ -366,10 +461,12 @@ int main(int argc, char **argv)
     }
     luz_write_options wopt;
     luz_write_options_init(&wopt);
-    wopt.bits = o.bits_given ? o.bits : 0;
+    wopt.bits = o.bits_given ? o.bits : 0; /* 0: the format's default */
+    if (o.exr_float)
+        wopt.bits = 32;
     wopt.linear = o.linear;
-    if (!o.bits_given && !ends_with(output, ".pfm"))
-        wopt.bits = 8;
+    wopt.exr_compression = (luz_exr_compression)o.exr_compression;
+    wopt.exr_layers = o.layers;
     ls = luz_image_write(img, output, &wopt);
     if (ls != LUZ_OK) {
         fprintf(stderr, "luz: %s\n", luz_image_last_error(img));

@@ -124,10 +124,11 @@ static const char *shape_name(lz_shape s)
 
 static const char *light_name(const lz_light *l)
 {
-    const char *k = l->kind == LZ_LIGHT_SPOT ? "spotlight" : "point";
-    if (l->kind == LZ_LIGHT_PARALLEL || l->parallel)
-        k = l->kind == LZ_LIGHT_SPOT ? "parallel spotlight" : "parallel";
-    return k;
+    int spot = l->kind == LZ_LIGHT_SPOT, par = l->kind == LZ_LIGHT_PARALLEL || l->parallel;
+    if (l->area)
+        return spot ? (par ? "parallel area spotlight" : "area spotlight")
+                    : (par ? "parallel area light" : "area light");
+    return spot ? (par ? "parallel spotlight" : "spotlight") : (par ? "parallel" : "point");
 }
 
 #define V3F "<%.6g, %.6g, %.6g>"
@@ -188,7 +189,7 @@ static void print_node(out *o, const lz_explain *ex, const lz_scene *s, int i)
             }
         }
         if (e->has_transmission)
-            line(o, "transmission: fil " V3F ", trans %.6g, relative ior %.6g, fade " V3F
+            line(o, "transmission: fil " V3F ", trans %.6g, eta (n_from/n_to) %.6g, fade " V3F
                     ", child weight %.6g",
                  RGBA(e->fil), e->trans, e->eta, RGBA(e->fade), e->refr_weight);
         else
@@ -206,8 +207,8 @@ static void print_node(out *o, const lz_explain *ex, const lz_scene *s, int i)
     o->indent -= 4;
 }
 
-void lz_ex_print(const lz_explain *ex, const lz_scene *s, void (*write)(void *user, const char *text),
-                 void *user)
+void lz_ex_print(const lz_explain *ex, const lz_scene *s,
+                 void (*write)(void *user, const char *text), void *user)
 {
     out o;
     o.write = write;

@@ -7,6 +7,7 @@
  * the interior list, straight ior-1 continuation, thread-count determinism
  * and cancelling through the progress callback.  Scenes are built by hand.
  */
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -137,6 +138,23 @@ TEST(trace_local_ambient_diffuse)
     lz_scene_free(s);
 }
 
+TEST(trace_per_light_ambient)
+{
+    /* ambient_light <0.5,1,1> plus a light's own ambient 0.25: C * 0.1 * (0.75, 1.25, 1.25). */
+    lz_scene *s = lz_scene_new();
+    lz_object *o = sphere(s, v3(0, 0, 5), 1);
+    set_colour(o, 1, 1, 1, 0, 0);
+    o->texture->finish.diffuse = 0;
+    lz_light *l = point_light(s, v3(0, 0, 0));
+    l->ambient = rgb(0.25, 0.25, 0.25);
+    s->globals.ambient_light = rgb(0.5, 1, 1);
+    CHECK(lz_scene_commit(s, 1));
+    lz_rgb c = trace_from(s, v3(0, 0, 0), v3(0, 0, 1));
+    CHECK_NEAR(c.r, 0.075, 1e-12);
+    CHECK_NEAR(c.g, 0.125, 1e-12);
+    lz_scene_free(s);
+}
+
 TEST(trace_light_behind_surface_cut)
 {
     lz_scene *s = lz_scene_new();
@@ -173,6 +191,26 @@ TEST(trace_shadow_on_floor_and_shadowless)
     s->lights[0].shadowless = 1;
     c = trace_from(s, v3(-4, 4, 0), v3(4, -4, 0));
     CHECK_NEAR(c.b, 1, 1e-12);
+    lz_scene_free(s);
+}
+
+TEST(trace_opacity_scaling_and_legacy_version)
+{
+    /* rgbft <0.8, 0.4, 0.2, 0.3, 0.2> with ambient 1 only: local = C * att at the entry and
+     * again at the exit seen through fil = C*f + t (ior 1, straight on; background 0).
+     * att = 1 - f - t = 0.5; before 3.7: 1 - (f*max(C) + t). */
+    lz_scene *s = lz_scene_new();
+    lz_object *o = sphere(s, v3(0, 0, 5), 1);
+    dark(o);
+    o->texture->finish.ambient = rgb(1, 1, 1);
+    set_colour(o, 0.8, 0.4, 0.2, 0.3, 0.2);
+    CHECK(lz_scene_commit(s, 1));
+    lz_rgb c = trace_from(s, v3(0, 0, 0), v3(0, 0, 1));
+    CHECK_NEAR(c.r, 0.8 * 0.5 * (1 + (0.8 * 0.3 + 0.2)), 1e-12);
+    CHECK_NEAR(c.g, 0.4 * 0.5 * (1 + (0.4 * 0.3 + 0.2)), 1e-12);
+    s->globals.language_version = 3.6;
+    c = trace_from(s, v3(0, 0, 0), v3(0, 0, 1));
+    CHECK_NEAR(c.r, 0.8 * (1 - (0.3 * 0.8 + 0.2)) * (1 + (0.8 * 0.3 + 0.2)), 1e-12);
     lz_scene_free(s);
 }
 
@@ -286,6 +324,35 @@ TEST(trace_relative_ior_bug_planes_first)
     lz_camera_interiors(s, v3(0, 0, 0), &il);
     CHECK(il.v[0] == s->objects[0]->interior); /* scene order below 3 objects */
     CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, 1.04, 1e-12);
+    lz_scene_free(s);
+}
+
+TEST(trace_relative_ior_single_and_nested)
+{
+    /* Camera inside only the sphere: list [sphere], n = 1/1.5, F = 0.04 head-on: 1 + 0.04. */
+    lz_scene *s = lz_scene_new();
+    lz_object *o = sphere(s, v3(0, 0, 0), 10);
+    dark(o);
+    set_colour(o, 1, 1, 1, 0, 0);
+    o->texture->finish.emission = rgb(1, 1, 1);
+    o->texture->finish.refl_fresnel = 1;
+    o->texture->finish.refl_max = rgb(1, 1, 1);
+    o->interior->ior = 1.5;
+    CHECK(lz_scene_commit(s, 1));
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, 1.04, 1e-12);
+    lz_scene_free(s);
+    /* Camera inside a plane of ior 1.2, sphere (ior 1.5) not in the list: n = 1.5/1.2,
+     * head-on F = ((n-1)/(n+1))^2; the reflected ray sees the background 1. */
+    s = mirror_scene(0);
+    o = s->objects[0];
+    o->texture->finish.refl_fresnel = 1;
+    o->texture->finish.refl_max = rgb(1, 1, 1);
+    o->interior->ior = 1.5;
+    lz_object *pl = plane(s, v3(0, 0, 1), 10);
+    pl->interior->ior = 1.2;
+    CHECK(lz_scene_commit(s, 1));
+    double n = 1.5 / 1.2, F = ((n - 1) / (n + 1)) * ((n - 1) / (n + 1));
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, F, 1e-12);
     lz_scene_free(s);
 }
 
@@ -412,6 +479,23 @@ TEST(trace_conserve_energy_and_filter)
     lz_scene_free(s);
 }
 
+TEST(trace_many_straight_crossings_bounded)
+{
+    /* 2000 transmit-1 spheres along the axis: 4000 straight continuations, no level used.
+     * The nesting cap returns black instead of overflowing the stack. */
+    lz_scene *s = lz_scene_new();
+    for (int i = 0; i < 2000; i++) {
+        lz_object *o = sphere(s, v3(0, 0, 5 + 3 * i), 1);
+        dark(o);
+        set_colour(o, 1, 1, 1, 0, 1);
+    }
+    lz_colour bg = {1, 1, 1, 0, 0};
+    s->globals.background = bg;
+    CHECK(lz_scene_commit(s, 1));
+    CHECK_NEAR(trace_from(s, v3(0, 0, 0), v3(0, 0, 1)).r, 0, 0);
+    lz_scene_free(s);
+}
+
 /* ---- rendering ---- */
 
 static lz_scene *render_scene(void)
@@ -450,14 +534,14 @@ static float *render(lz_scene *s, int threads, int aa, int jitter)
 {
     lz_render_params p;
     memset(&p, 0, sizeof p);
-    p.width = 37;
-    p.height = 29;
+    p.width = 64;
+    p.height = 70;
     p.threads = threads;
     p.antialias = aa;
     p.aa_threshold = 0.1;
     p.aa_depth = 3;
     p.jitter = jitter;
-    float *px = malloc(sizeof(float) * 3 * 37 * 29);
+    float *px = malloc(sizeof(float) * 3 * 64 * 70);
     CHECK(lz_render(s, &p, px) == LUZ_OK);
     return px;
 }
@@ -466,17 +550,17 @@ TEST(trace_thread_count_determinism)
 {
     lz_scene *s = render_scene();
     float *a = render(s, 1, 0, 0), *b = render(s, 3, 0, 0);
-    CHECK(memcmp(a, b, sizeof(float) * 3 * 37 * 29) == 0);
+    CHECK(memcmp(a, b, sizeof(float) * 3 * 64 * 70) == 0);
     free(b);
     /* Not all black: something was traced. */
     double sum = 0;
-    for (int i = 0; i < 3 * 37 * 29; i++)
+    for (int i = 0; i < 3 * 64 * 70; i++)
         sum += a[i];
     CHECK(sum > 10);
     free(a);
     a = render(s, 1, 1, 1);
     b = render(s, 3, 1, 1);
-    CHECK(memcmp(a, b, sizeof(float) * 3 * 37 * 29) == 0);
+    CHECK(memcmp(a, b, sizeof(float) * 3 * 64 * 70) == 0);
     free(a);
     free(b);
     lz_scene_free(s);
@@ -488,7 +572,7 @@ TEST(trace_aa_without_jitter_is_exact_average)
     lz_scene *s = render_scene();
     float *plain = render(s, 1, 0, 0), *aa = render(s, 2, 1, 0);
     int changed = 0;
-    for (int i = 0; i < 3 * 37 * 29; i++)
+    for (int i = 0; i < 3 * 64 * 70; i++)
         changed += plain[i] != aa[i];
     CHECK(changed > 0);
     /* The top-left background pixel has background all around: unchanged. */
@@ -506,12 +590,16 @@ static int stop_at_first(void *user, int rows, int total)
     return 1;
 }
 
+static pthread_t caller;
+
 static int count_calls(void *user, int rows, int total)
 {
     int *n = user;
     n[0]++;
+    CHECK(rows >= n[1]); /* rows only grow */
     n[1] = rows;
-    (void)total;
+    CHECK_EQ(total, 96);
+    CHECK(pthread_equal(pthread_self(), caller)); /* only ever on the calling thread */
     return 0;
 }
 
@@ -523,7 +611,8 @@ TEST(trace_cancel_via_progress)
     p.width = 64;
     p.height = 96;
     float *px = calloc(3 * 64 * 96, sizeof(float));
-    for (int threads = 1; threads <= 2; threads++) {
+    caller = pthread_self();
+    for (int threads = 1; threads <= 3; threads++) {
         int calls = 0;
         p.threads = threads;
         p.progress = stop_at_first;
