@@ -825,16 +825,44 @@ static void dir_default(pz *P)
     pz_close(P, &open, "#default");
 }
 
+void pz_debug_flush(pz *P)
+{
+    if (P->debug_len) {
+        pz_warn_at(P, &P->debug_at, LUZ_SEVERITY_NOTE, "%.*s", (int)P->debug_len, P->debug_line);
+        P->debug_len = 0;
+    }
+}
+
+/* #debug text is a stream: one note per line, at the #debug that began the line. */
+static void debug_text(pz *P, const pz_tok *d, const char *s)
+{
+    for (; *s; s++) {
+        if (P->debug_len == 0)
+            P->debug_at = *d;
+        if (*s == '\n') {
+            if (P->debug_len == 0)
+                P->debug_line[P->debug_len++] = ' '; /* an empty line */
+            pz_debug_flush(P);
+        } else if (*s != '\r') {
+            if (P->debug_len == sizeof P->debug_line)
+                pz_debug_flush(P);
+            P->debug_line[P->debug_len++] = *s;
+        }
+    }
+}
+
 static void dir_message(pz *P, const pz_tok *d)
 {
     const char *text = pz_string(P);
     size_t n = strlen(text);
+    if (d->kw == KW_debug) {
+        debug_text(P, d, text);
+        return;
+    }
     char *msg = pz_strndup(P, text, n);
     while (n && (msg[n - 1] == '\n' || msg[n - 1] == '\r'))
         msg[--n] = '\0';
-    if (d->kw == KW_debug)
-        pz_warn_at(P, d, LUZ_SEVERITY_NOTE, "%s", msg);
-    else if (d->kw == KW_warning)
+    if (d->kw == KW_warning)
         pz_warn_at(P, d, LUZ_SEVERITY_WARNING, "%s", msg);
     else
         pz_fatal_at(P, d, "#error: %s", msg);

@@ -33,7 +33,10 @@ static void global_item(pz *P, const pz_tok *kw)
     switch (kw->kw) {
     case KW_max_trace_level: g->max_trace_level = clamp_int(pz_float(P), 1, 256); return;
     case KW_adc_bailout: g->adc_bailout = pz_float(P); return;
-    case KW_assumed_gamma: g->assumed_gamma = pz_float(P); return;
+    case KW_assumed_gamma:
+        g->assumed_gamma = pz_float(P);
+        P->gamma_set = 1;
+        return;
     case KW_ambient_light: g->ambient_light = pz_round_rgb(pz_colour(P)); return;
     /*
      * Accepted and ignored because they cannot change a luz render:
@@ -186,8 +189,14 @@ static luz_status run(lz_scene *s, const char *path, const char *text, const cha
                 break;
             statement(P, &t);
         }
+        pz_debug_flush(P);
         s->globals.language_version = P->version;
+        if (P->version >= 3.7 - 1e-9 && !P->gamma_set)
+            lz_diag_add(d, LUZ_SEVERITY_WARNING, P->frames[0].src->name, 0, 0,
+                        "assumed_gamma not specified in this #version 3.7 scene: 1.0 is "
+                        "used (as POV-Ray does)");
     }
+    pz_debug_flush(P); /* also after an error: what #debug printed so far */
     if (P->nerrors)
         st = LUZ_ERR_PARSE;
     release(P);

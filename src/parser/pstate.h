@@ -217,6 +217,10 @@ typedef struct pz {
     int depth;         /* grammar recursion depth, against stack overflow */
 
     double version;
+    char debug_line[1024]; /* #debug text until its newline (POV-Ray prints a stream) */
+    size_t debug_len;
+    pz_tok debug_at;
+    int gamma_set;         /* global_settings had assumed_gamma */
     lz_texture deftex; /* POV-Ray's default texture, changed by #default */
     int deftex_set;
     uint32_t *streams;  /* seed() / rand() streams */
@@ -305,6 +309,8 @@ void pz_close(pz *P, const pz_tok *open, const char *what);
 /* Skips a balanced { ... } block after an unsupported keyword (the '{' is next). */
 void pz_skip_block(pz *P);
 void pz_unsupported(pz *P, const pz_tok *t);
+/* Emits the #debug text not yet ended by a newline. */
+void pz_debug_flush(pz *P);
 
 /* ---- expr.c ---- */
 double pz_float(pz *P);

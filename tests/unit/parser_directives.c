@@ -143,8 +143,10 @@ TEST(parser_strings_and_messages)
                  "#debug S\n"
                  "#warning \"careful\"\n"
                  "sphere { 0, strlen(S) }\n"
-                 "sphere { 0, val(\"12.5\") + strcmp(\"a\", \"b\") }\n");
+                 "sphere { 0, val(\"12.5\") + strcmp(\"a\", \"b\") }\n"
+                 "#for (I, 1, 3) #debug str(I, 0, 0) #end #debug \"\\n\"\n");
     PT_OK(&r);
+    CHECK_CONTAINS(r.all, "t.pov:6:16: note: 123\n"); /* #debug is a stream, one note a line */
     CHECK_CONTAINS(r.all, "t.pov:2:1: note: v=2.50");
     CHECK_CONTAINS(r.all, "t.pov:3:1: warning: careful");
     CHECK_NEAR(pt_radius(&r, 0), 7, 0);
