@@ -63,8 +63,17 @@ int pz_parse_transform_item(pz *P, const pz_tok *kw, lz_xform *out)
     case KW_translate: *out = lz_xform_translate(pz_vector(P)); return 1;
     case KW_rotate: *out = lz_xform_rotate(pz_vector(P)); return 1;
     case KW_scale: {
+        /* POV-Ray (Parse_Scale_Vector) only warns and scales that axis by 1 instead */
         pz_tok at = *pz_peek(P);
         lz_vec3 s = pz_vector(P);
+        double *c[3] = { &s.x, &s.y, &s.z };
+        for (int i = 0; i < 3; i++) {
+            if (*c[i] == 0) {
+                pz_warn_at(P, &at, LUZ_SEVERITY_WARNING,
+                           "scale by zero in %c: changed to 1 (as POV-Ray does)", "xyz"[i]);
+                *c[i] = 1;
+            }
+        }
         if (!lz_xform_scale(s, out))
             pz_fatal_at(P, &at, "scale by zero");
         return 1;

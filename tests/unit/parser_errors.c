@@ -88,7 +88,6 @@ TEST(parser_error_nan_and_values)
     EXPECT_ERROR("sphere { <0, sqrt(-1), 0>, 1 }", "t.pov:1:10: error: the vector has a NaN or infinite component");
     EXPECT_ERROR("mesh2 { vertex_vectors { 1, <0, 1e999, 0> } face_indices { 0 } }",
                  "t.pov:1:29: error: the vector has a NaN or infinite component");
-    EXPECT_ERROR("sphere { 0, 1 scale <1, 0, 1> }", "t.pov:1:21: error: scale by zero");
     EXPECT_ERROR("sphere { 0, 1/0 }", "t.pov:1:14: error: division by zero");
     EXPECT_ERROR("plane { <0, 0, 0>, 1 }", "t.pov:1:9: error: the plane normal is a zero vector");
     EXPECT_ERROR("cylinder { y, y, 1 }", "t.pov:1:1: error: degenerate cylinder");
@@ -150,6 +149,15 @@ TEST(parser_warnings)
     CHECK_CONTAINS(r.all, "t.pov:2:28: warning: zero-length normal in smooth_triangle");
     CHECK_CONTAINS(r.all, "t.pov:3:34: warning: zero roughness");
     CHECK_NEAR(r.s->objects[1]->texture->finish.roughness_exp, 0, 0);
+    pt_free(&r);
+
+    /* scale by zero: POV-Ray warns and scales that axis by 1 */
+    pt_parse(&r, "sphere { 0, 1 scale <2, 0, 1> }");
+    CHECK_EQ(r.st, LUZ_OK);
+    CHECK_CONTAINS(r.all, "t.pov:1:21: warning: scale by zero in y: changed to 1");
+    lz_vec3 q = lz_xform_point(&r.s->objects[0]->xform, v3(1, 1, 1));
+    CHECK_NEAR(q.x, 2, 0);
+    CHECK_NEAR(q.y, 1, 0);
     pt_free(&r);
 }
 
