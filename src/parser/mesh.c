@@ -85,11 +85,13 @@ static void mesh_triangle(pz *P, mesh_build *b, const pz_tok *kw, unsigned *ndeg
             pz_tok at = *pz_peek(P);
             lz_vec3 nn = pz_vector(P);
             double l = v3_len(nn);
-            if (l == 0)
-                pz_warn_at(P, &at, LUZ_SEVERITY_WARNING,
-                           "zero-length normal in smooth_triangle (left as it is)");
-            else
+            if (l == 0) {
+                pz_warn_at(P, &at, LUZ_SEVERITY_WARNING, "normal vector in mesh cannot be zero: "
+                           "changed to <1,0,0> (as POV-Ray does)");
+                nn = v3(1, 0, 0);
+            } else {
                 nn = v3_scale(nn, 1.0 / l);
+            }
             n[i][0] = (float)nn.x, n[i][1] = (float)nn.y, n[i][2] = (float)nn.z;
         }
     }
@@ -197,8 +199,9 @@ static void list_entry(pz *P, double *v, const char *what, uint32_t i, uint32_t 
 }
 
 /* The array is stored in *dst at once, so the scene frees it even if the parse fails. */
-static void vector_list(pz *P, const char *what, float **dst, uint32_t *count)
+static void vector_list(pz *P, const char *what, float **dst, uint32_t *count, int normals)
 {
+    unsigned nzero = 0;
     pz_tok open = *pz_expect(P, '{', what);
     uint32_t n = list_count(P, what);
     free(*dst);
@@ -210,6 +213,12 @@ static void vector_list(pz *P, const char *what, float **dst, uint32_t *count)
         double v[3];
         pz_tok at;
         list_entry(P, v, what, i, n, 0, &at);
+        if (normals && v[0] == 0 && v[1] == 0 && v[2] == 0) {
+            if (++nzero <= 10)
+                pz_warn_at(P, &at, LUZ_SEVERITY_WARNING, "normal vector in mesh2 cannot be zero: "
+                           "changed to <1,0,0> (as POV-Ray does)");
+            v[0] = 1;
+        }
         a[(size_t)i * 3] = (float)v[0];
         a[(size_t)i * 3 + 1] = (float)v[1];
         a[(size_t)i * 3 + 2] = (float)v[2];
@@ -318,10 +327,10 @@ void pz_parse_mesh2(pz *P, pz_obj *ob)
             break;
         if (t.kw == KW_vertex_vectors) {
             pz_next(P);
-            vector_list(P, "vertex_vectors", &m->verts, &m->nverts);
+            vector_list(P, "vertex_vectors", &m->verts, &m->nverts, 0);
         } else if (t.kw == KW_normal_vectors) {
             pz_next(P);
-            vector_list(P, "normal_vectors", &m->normals, &m->nnormals);
+            vector_list(P, "normal_vectors", &m->normals, &m->nnormals, 1);
             for (uint32_t i = 0; i < m->nnormals; i++) {
                 float *n = m->normals + (size_t)i * 3;
                 double l = sqrt((double)n[0] * n[0] + (double)n[1] * n[1] + (double)n[2] * n[2]);

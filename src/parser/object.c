@@ -399,6 +399,8 @@ static int parse_triangle(pz *P, pz_obj *ob, const pz_tok *kw)
 {
     lz_object *o = &ob->o;
     int smooth = kw->kw == KW_smooth_triangle;
+    pz_tok zero_at;
+    memset(&zero_at, 0, sizeof zero_at);
     o->shape = LZ_SHAPE_TRIANGLE;
     o->u.tri.smooth = smooth;
     for (int i = 0; i < 3; i++) {
@@ -410,11 +412,16 @@ static int parse_triangle(pz *P, pz_obj *ob, const pz_tok *kw)
             pz_tok at = *pz_peek(P);
             lz_vec3 n = pz_vector(P);
             double l = v3_len(n);
-            if (l == 0)
-                pz_warn_at(P, &at, LUZ_SEVERITY_WARNING,
-                           "zero-length normal in smooth_triangle (left as it is)");
+            if (l == 0 && !zero_at.file)
+                zero_at = at;
             o->u.tri.n[i] = l > 0 ? v3_scale(n, 1.0 / l) : n;
         }
+    }
+    if (zero_at.file) {
+        /* POV-Ray finds such a smooth_triangle degenerate; it does not render */
+        pz_warn_at(P, &zero_at, LUZ_SEVERITY_WARNING,
+                   "zero-length normal: degenerate smooth_triangle, dropped (as POV-Ray does)");
+        return 0;
     }
     lz_vec3 c = v3_cross(v3_sub(o->u.tri.p[0], o->u.tri.p[1]), v3_sub(o->u.tri.p[2], o->u.tri.p[1]));
     if (v3_len(c) < 1e-10) {

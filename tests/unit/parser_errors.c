@@ -144,11 +144,23 @@ TEST(parser_warnings)
                  "smooth_triangle { <0,0,0>, <0,0,0>, <1,0,0>, y, <0,1,0>, y }\n"
                  "sphere { 0, 1 finish { roughness 0 } }\n");
     CHECK_EQ(r.st, LUZ_OK);
-    CHECK_EQ(r.s->nobjects, 2); /* the degenerate triangle is dropped */
+    /* POV-Ray drops both triangles (checked with POV-Ray 3.7.0.10: they do not render) */
+    CHECK_EQ(r.s->nobjects, 1);
     CHECK_CONTAINS(r.all, "t.pov:1:1: warning: degenerate triangle, dropped");
-    CHECK_CONTAINS(r.all, "t.pov:2:28: warning: zero-length normal in smooth_triangle");
+    CHECK_CONTAINS(r.all, "t.pov:2:28: warning: zero-length normal: degenerate smooth_triangle, dropped");
     CHECK_CONTAINS(r.all, "t.pov:3:34: warning: zero roughness");
-    CHECK_NEAR(r.s->objects[1]->texture->finish.roughness_exp, 0, 0);
+    CHECK_NEAR(r.s->objects[0]->texture->finish.roughness_exp, 0, 0);
+    pt_free(&r);
+
+    /* in a mesh a zero normal becomes <1,0,0>, as POV-Ray does */
+    pt_parse(&r, "mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n"
+                 "  normal_vectors { 3, <0,0,1>, <0,0,0>, <0,0,1> } face_indices { 1, <0,1,2> } }\n"
+                 "mesh { smooth_triangle { <0,0,0>, 0, <1,0,0>, z, <0,1,0>, z } }\n");
+    CHECK_EQ(r.st, LUZ_OK);
+    CHECK_CONTAINS(r.all, "t.pov:2:32: warning: normal vector in mesh2 cannot be zero");
+    CHECK_CONTAINS(r.all, "t.pov:3:35: warning: normal vector in mesh cannot be zero");
+    CHECK(r.s->objects[0]->u.mesh.mesh->normals[3] == 1.0f);
+    CHECK(r.s->objects[1]->u.mesh.mesh->normals[0] == 1.0f);
     pt_free(&r);
 
     /* scale by zero: POV-Ray warns and scales that axis by 1 */
