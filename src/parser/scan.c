@@ -124,7 +124,8 @@ pz_src *pz_load_file(pz *P, const char *path, const pz_tok *where)
     struct stat st;
     if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         close(fd);
-        pz_fatal_at(P, where, "cannot read '%s' (not a regular file)", path);
+        errno = EISDIR; /* reported as "cannot open" by the caller */
+        return NULL;
     }
     size_t size = (size_t)st.st_size;
     if (size > 0) {

@@ -28,6 +28,10 @@ TEST(parser_error_missing_file)
     CHECK_EQ(r.st, LUZ_ERR_IO);
     CHECK_CONTAINS(r.first, "no_such_scene.pov: error: cannot open");
     pt_free(&r);
+    pt_parse_file(&r, "tests/unit/fixtures/parser", 0); /* a folder */
+    CHECK_EQ(r.st, LUZ_ERR_IO);
+    CHECK_CONTAINS(r.first, "parser: error: cannot open");
+    pt_free(&r);
     pt_parse_file(&r, "tests/unit/fixtures/parser/missing_inc.pov", 0);
     CHECK_EQ(r.st, LUZ_ERR_PARSE);
     CHECK_CONTAINS(r.first, "missing_inc.pov:2:10: error: cannot find include file 'no_such_file.inc'");
