@@ -13,8 +13,8 @@
  * and a macro call is a re-reading of the macro's body text.
  *
  * Memory: everything the parse needs (symbols, values, object prototypes)
- * lives in an arena that is freed in one go at the end, so an error can
- * leave by longjmp without leaking.  Only mesh arrays go straight into the
+ * lives in arenas that are freed in one go at the end, so an error can
+ * leave by longjmp without leaking (see pz_alloc_obj for the second one).  Only mesh arrays go straight into the
  * scene's lz_mesh (the scene owns them even when the parse fails).
  */
 #ifndef LZ_PARSER_PSTATE_H
@@ -68,7 +68,8 @@ typedef enum pz_vtype {
     PV_CAMERA,
     PV_TRANSFORM,
     PV_ARRAY,
-    PV_MACRO
+    PV_MACRO,
+    PV_MATERIAL
 } pz_vtype;
 
 typedef struct pz_value {
@@ -84,6 +85,12 @@ typedef struct pz_array {
     size_t count;
     pz_value *elems;
 } pz_array;
+
+/* material { texture interior }: either may be NULL. */
+typedef struct pz_material {
+    lz_texture *tex;
+    lz_interior *interior;
+} pz_material;
 
 /* Camera state before the final vectors are computed (section 1). */
 typedef struct pz_camera {
@@ -152,6 +159,8 @@ typedef struct pz_frame {
     pz_fkind kind;
     int scope_base;  /* nscopes to restore when the frame ends */
     int cond_base;   /* nconds at entry */
+    const char *call_file; int call_line, call_col; /* macro: where it was called */
+    const char *macro_name; int macro_len;
 } pz_frame;
 
 typedef enum pz_ckind { CK_IF, CK_ELSE, CK_SWITCH, CK_WHILE, CK_FOR, CK_MACRO } pz_ckind;
@@ -181,6 +190,8 @@ typedef struct pz {
     int nerrors;
 
     pz_chunk *arena;
+    pz_chunk *tmp_arena; /* objects of the current top-level statement (see pz_alloc_obj) */
+    int temp;            /* 1: pz_alloc_obj uses tmp_arena */
     pz_src *srcs;
     const char *main_dir;
 
@@ -206,6 +217,10 @@ typedef struct pz {
     int depth;         /* grammar recursion depth, against stack overflow */
 
     double version;
+    char debug_line[1024]; /* #debug text until its newline (POV-Ray prints a stream) */
+    size_t debug_len;
+    pz_tok debug_at;
+    int gamma_set;         /* global_settings had assumed_gamma */
     lz_texture deftex; /* POV-Ray's default texture, changed by #default */
     int deftex_set;
     uint32_t *streams;  /* seed() / rand() streams */
@@ -216,6 +231,16 @@ typedef struct pz {
 
 /* ---- arena.c / symtab.c ---- */
 void *pz_alloc(pz *P, size_t size);
+/*
+ * For object prototypes, textures, interiors and cameras: from the
+ * statement arena while a top-level statement is parsed (P->temp), which is
+ * reset once the statement's objects are in the scene, so a #for loop that
+ * places a million spheres does not keep a million prototypes.  Anything
+ * that can outlive the statement (#declare values, macro arguments) is
+ * parsed with P->temp = 0.
+ */
+void *pz_alloc_obj(pz *P, size_t size);
+void pz_temp_reset(pz *P);
 char *pz_strndup(pz *P, const char *s, size_t n);
 void pz_arena_free(pz *P);
 pz_sym *pz_lookup(pz *P, const char *name, int len);
@@ -284,6 +309,8 @@ void pz_close(pz *P, const pz_tok *open, const char *what);
 /* Skips a balanced { ... } block after an unsupported keyword (the '{' is next). */
 void pz_skip_block(pz *P);
 void pz_unsupported(pz *P, const pz_tok *t);
+/* Emits the #debug text not yet ended by a newline. */
+void pz_debug_flush(pz *P);
 
 /* ---- expr.c ---- */
 double pz_float(pz *P);
@@ -311,6 +338,7 @@ void pz_parse_texture_body(pz *P, lz_texture *t);
 void pz_parse_interior_body(pz *P, lz_interior *in);
 lz_texture *pz_texture_block(pz *P);   /* after the keyword: { ... } */
 lz_interior *pz_interior_block(pz *P);
+pz_material *pz_material_block(pz *P);
 void pz_pigment_block(pz *P, lz_pigment *pg);
 void pz_finish_block(pz *P, lz_finish *f);
 lz_colour pz_round_colour(lz_colour c);

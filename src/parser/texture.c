@@ -63,8 +63,17 @@ int pz_parse_transform_item(pz *P, const pz_tok *kw, lz_xform *out)
     case KW_translate: *out = lz_xform_translate(pz_vector(P)); return 1;
     case KW_rotate: *out = lz_xform_rotate(pz_vector(P)); return 1;
     case KW_scale: {
+        /* POV-Ray (Parse_Scale_Vector) only warns and scales that axis by 1 instead */
         pz_tok at = *pz_peek(P);
         lz_vec3 s = pz_vector(P);
+        double *c[3] = { &s.x, &s.y, &s.z };
+        for (int i = 0; i < 3; i++) {
+            if (*c[i] == 0) {
+                pz_warn_at(P, &at, LUZ_SEVERITY_WARNING,
+                           "scale by zero in %c: changed to 1 (as POV-Ray does)", "xyz"[i]);
+                *c[i] = 1;
+            }
+        }
         if (!lz_xform_scale(s, out))
             pz_fatal_at(P, &at, "scale by zero");
         return 1;
@@ -399,7 +408,7 @@ void pz_parse_texture_body(pz *P, lz_texture *tx)
 lz_texture *pz_texture_block(pz *P)
 {
     pz_tok open = *pz_expect(P, '{', "after 'texture'");
-    lz_texture *t = pz_alloc(P, sizeof *t);
+    lz_texture *t = pz_alloc_obj(P, sizeof *t);
     *t = P->deftex; /* a new texture starts as the default texture (#default) */
     pz_parse_texture_body(P, t);
     pz_close(P, &open, "texture");
@@ -448,9 +457,52 @@ void pz_parse_interior_body(pz *P, lz_interior *in)
 lz_interior *pz_interior_block(pz *P)
 {
     pz_tok open = *pz_expect(P, '{', "after 'interior'");
-    lz_interior *in = pz_alloc(P, sizeof *in);
+    lz_interior *in = pz_alloc_obj(P, sizeof *in);
     lz_interior_default(in);
     pz_parse_interior_body(P, in);
     pz_close(P, &open, "interior");
     return in;
+}
+
+/* ---- material ---- */
+
+pz_material *pz_material_block(pz *P)
+{
+    pz_tok open = *pz_expect(P, '{', "after 'material'");
+    pz_material *m = pz_alloc_obj(P, sizeof *m);
+    const pz_tok *t = pz_peek(P);
+    if (t->type == TK_IDENT) {
+        pz_tok id = *pz_next(P);
+        const pz_value *v = pz_ident_lookup(P, &id);
+        if (!v)
+            pz_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
+        if (v->type != PV_MATERIAL)
+            pz_fatal_at(P, &id, "wrong type: '%.*s' is not a material", id.len, id.s);
+        const pz_material *src = v->ptr;
+        if (src->tex) {
+            m->tex = pz_alloc_obj(P, sizeof *m->tex);
+            *m->tex = *src->tex;
+        }
+        if (src->interior) {
+            m->interior = pz_alloc_obj(P, sizeof *m->interior);
+            *m->interior = *src->interior;
+        }
+    }
+    for (;;) {
+        pz_tok kw = *pz_next(P);
+        lz_xform x;
+        if (kw.type == TK_KW && kw.kw == KW_texture) {
+            m->tex = pz_texture_block(P);
+        } else if (kw.type == TK_KW && kw.kw == KW_interior) {
+            m->interior = pz_interior_block(P);
+        } else if (pz_parse_transform_item(P, &kw, &x)) {
+            if (m->tex)
+                pz_texture_transform(m->tex, &x);
+        } else {
+            pz_unget(P);
+            break;
+        }
+    }
+    pz_close(P, &open, "material");
+    return m;
 }
