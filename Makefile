@@ -193,7 +193,7 @@ build/test/registry-meshio.o: build/test/registry-meshio.c
 	$(Q)$(CC) $(TEST_CFLAGS) -c $< -o $@
 build/test/unit-meshio: $(MESHIO_TEST_OBJ) build/test/tests/harness/runner.o build/test/registry-meshio.o $(TEST_LIB_OBJ)
 	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $^ -lm
+	$(Q)$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $^ $(LZ_LIBS)
 meshio-test: build/test/unit-meshio
 	@./build/test/unit-meshio $(T)
 -include $(MESHIO_OBJ:.o=.d) $(MESHIO_TEST_OBJ:.o=.d)

@@ -22,7 +22,6 @@
  * grey plane under the box; AA off.  All numbers are written out, so
  * POV-Ray and luz read the same scene.
  */
-#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -127,32 +126,22 @@ int main(int argc, char **argv)
     int err = ferror(f);
     if (out)
         err |= fclose(f) != 0;
+    lz_mesh_frame fr;
+    int framed = lz_mesh_frame_compute(&m, 4.0 / 3.0, &fr);
     lz_mesh_arrays_free(&m);
-    if (scene && !err) {
+    if (scene && !err && framed) {
         FILE *g = fopen(scene, "w");
         if (!g) {
             perror(scene);
             return 1;
         }
-        double c[3], r = 0;
-        for (int k = 0; k < 3; k++) {
-            c[k] = 0.5 * ((double)lo[k] + hi[k]);
-            r += 0.25 * ((double)hi[k] - lo[k]) * ((double)hi[k] - lo[k]);
-        }
-        r = sqrt(r);
-        const double dir[3] = { 0.4, 0.5, -1.0 };
-        double dl = sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-        /* The bounding sphere within the vertical half-angle of a 45-degree 4:3 view. */
-        double half_v = atan(tan(22.5 * 3.14159265358979323846 / 180) * 0.75);
-        double dist = r / sin(half_v) * 1.05;
         fprintf(g, "// framed by luz's mesh2pov for %s\n#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n",
                 in);
         fprintf(g, "#include \"%s\"\n", out ? out : "mesh.inc");
-        fprintf(g, "camera { location <%.9g, %.9g, %.9g> look_at <%.9g, %.9g, %.9g> angle 45 }\n",
-                c[0] + dist * dir[0] / dl, c[1] + dist * dir[1] / dl, c[2] + dist * dir[2] / dl, c[0], c[1], c[2]);
-        fprintf(g, "light_source { <%.9g, %.9g, %.9g> color rgb 1 }\n", c[0] + 2 * dist, c[1] + 3 * dist,
-                c[2] - 1.5 * dist);
-        fprintf(g, "plane { y, %.9g pigment { rgb 0.6 } }\n", (double)lo[1]);
+        fprintf(g, "camera { location <%.9g, %.9g, %.9g> look_at <%.9g, %.9g, %.9g> angle %g }\n",
+                fr.location.x, fr.location.y, fr.location.z, fr.look_at.x, fr.look_at.y, fr.look_at.z, fr.angle_deg);
+        fprintf(g, "light_source { <%.9g, %.9g, %.9g> color rgb 1 }\n", fr.light.x, fr.light.y, fr.light.z);
+        fprintf(g, "plane { y, %.9g pigment { rgb 0.6 } }\n", fr.floor_y);
         fprintf(g, "object { %s pigment { rgb <0.9, 0.8, 0.7> } finish { phong 0.3 } }\n", name);
         err |= ferror(g);
         err |= fclose(g) != 0;

@@ -34,10 +34,12 @@ uint64_t lz_mesh_accel_hash(const lz_mesh_accel *a);
 int lz_mesh_accel_has_simd(void);
 void lz_mesh_accel_force_portable(int on);
 /*
- * Trees built while set use 4-wide nodes even on AVX2 CPUs (which get
- * 8-wide nodes otherwise); force_portable implies it.  Width of a tree: 4 or 8.
+ * Node width of the trees built from now on: 4 (the default) or, after
+ * prefer_width8(1) on a CPU with AVX2, 8.  force_width4 and force_portable
+ * override it.  lz_mesh_accel_width: the width of a tree, 4 or 8.
  */
 void lz_mesh_accel_force_width4(int on);
+void lz_mesh_accel_prefer_width8(int on);
 int lz_mesh_accel_width(const lz_mesh_accel *a);
 
 typedef struct lz_mesh_accel_stats {

@@ -45,8 +45,9 @@
 
 /*
  * AVX2 8-wide nodes: compiled into every x86-64 build with GCC or clang
- * (function target attributes) and chosen at build time when the CPU has
- * AVX2, so the default build gets them without -mavx2.  Leaves stay 4-wide.
+ * (function target attributes, so no -mavx2 is needed) and used for trees
+ * built after lz_mesh_accel_prefer_width8(1) on CPUs with AVX2.  Leaves
+ * stay 4-wide.
  */
 #if LZ_BVH_SSE && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(LZ_NO_AVX2)
 #define LZ_BVH_AVX2 1
@@ -89,11 +90,12 @@ struct lz_mesh_accel {
 /* Deep enough for any tree build.c makes (depth <= 64 SAH levels + 32 halvings, 7 pushes each). */
 #define STACK_MAX 1024
 
-static int force_portable, force_width4;
+static int force_portable, force_width4, prefer_width8;
 
 int lz_mesh_accel_has_simd(void) { return LZ_BVH_SSE; }
 void lz_mesh_accel_force_portable(int on) { force_portable = on; }
 void lz_mesh_accel_force_width4(int on) { force_width4 = on; }
+void lz_mesh_accel_prefer_width8(int on) { prefer_width8 = on; }
 
 static int cpu_has_avx2(void)
 {
@@ -335,7 +337,12 @@ lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
         return NULL;
     }
     /* Binary tree of L leaves: L blocks; the wide nodes are counted first. */
-    a->width = (cpu_has_avx2() && !force_portable && !force_width4) ? 8 : 4;
+    /*
+     * 4-wide by default: measured side by side (bench --width8), the 8-wide
+     * AVX2 nodes were no faster on the bunny and dragon and slower on San
+     * Miguel (four cache lines a node), so they are opt-in.
+     */
+    a->width = (prefer_width8 && cpu_has_avx2() && !force_portable && !force_width4) ? 8 : 4;
     uint32_t cap = (t.nnodes + 1) / 2, capw = count_nodes(t.nodes, 0, a->width);
     collapse_ctx c;
     c.t = &t;

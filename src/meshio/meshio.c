@@ -360,3 +360,37 @@ int lz_mesh_load(const char *path, lz_mesh *m, lz_diag_list *diag)
     free(buf);
     return ok;
 }
+
+int lz_mesh_frame_compute(const lz_mesh *m, double aspect, lz_mesh_frame *f)
+{
+    memset(f, 0, sizeof *f);
+    if (m->nverts == 0)
+        return 0;
+    double lo[3] = { HUGE_VAL, HUGE_VAL, HUGE_VAL }, hi[3] = { -HUGE_VAL, -HUGE_VAL, -HUGE_VAL };
+    for (uint32_t i = 0; i < m->nverts; i++)
+        for (int k = 0; k < 3; k++) {
+            double v = m->verts[3 * (size_t)i + k];
+            lo[k] = v < lo[k] ? v : lo[k];
+            hi[k] = v > hi[k] ? v : hi[k];
+        }
+    f->lo = v3(lo[0], lo[1], lo[2]);
+    f->hi = v3(hi[0], hi[1], hi[2]);
+    lz_vec3 c = v3_scale(v3_add(f->lo, f->hi), 0.5);
+    double r = 0.5 * v3_len(v3_sub(f->hi, f->lo));
+    if (!(r > 0))
+        r = 1.0;
+    if (!(aspect > 0))
+        aspect = 4.0 / 3.0;
+    f->angle_deg = 45.0;
+    const double pi = 3.14159265358979323846;
+    double half_h = 0.5 * f->angle_deg * pi / 180.0;
+    double half_v = atan(tan(half_h) / aspect);
+    double half = half_v < half_h ? half_v : half_h;
+    double dist = r / sin(half) * 1.05;
+    lz_vec3 dir = v3_norm(v3(0.4, 0.5, -1.0));
+    f->location = v3_madd(c, dir, dist);
+    f->look_at = c;
+    f->light = v3(c.x + 2 * dist, c.y + 3 * dist, c.z - 1.5 * dist);
+    f->floor_y = lo[1];
+    return 1;
+}

@@ -51,4 +51,22 @@ void lz_mesh_arrays_free(lz_mesh *m);
 /* Bytes held by the mesh's arrays (vertices, normals, indices, flags). */
 size_t lz_mesh_arrays_bytes(const lz_mesh *m);
 
+/*
+ * Automatic framing of a mesh, for `luz model.ply` and mesh2pov --scene:
+ * the camera looks at the centre of the vertices' box from direction
+ * (0.4, 0.5, -1) (above, in front, to the right; POV-Ray's left-handed
+ * axes, y up), at the distance where the bounding sphere fits a horizontal
+ * field of view of angle_deg = 45 with the given aspect (width/height);
+ * one white point light above, right and behind the camera; a floor plane
+ * y = the box's lowest y.  Returns 0 for a mesh without vertices.
+ */
+typedef struct lz_mesh_frame {
+    lz_vec3 location, look_at, light;
+    double angle_deg;
+    double floor_y;
+    lz_vec3 lo, hi; /* the box */
+} lz_mesh_frame;
+
+int lz_mesh_frame_compute(const lz_mesh *m, double aspect, lz_mesh_frame *f);
+
 #endif

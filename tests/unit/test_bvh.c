@@ -244,11 +244,10 @@ static int watertight_misses(const lz_mesh *m, lz_vec3 from, int outside)
 static void both_kernels(void (*fn)(void))
 {
     lz_mesh_accel_force_portable(0);
-    lz_mesh_accel_force_width4(0);
+    lz_mesh_accel_prefer_width8(1);
     fn();
-    lz_mesh_accel_force_width4(1);
+    lz_mesh_accel_prefer_width8(0);
     fn();
-    lz_mesh_accel_force_width4(0);
     if (lz_mesh_accel_has_simd()) {
         lz_mesh_accel_force_portable(1);
         fn();
@@ -476,9 +475,9 @@ TEST(bvh_mesh_deterministic_build)
     CHECK(h1 == lz_mesh_accel_hash(a1b));
     CHECK(h1 == lz_mesh_accel_hash(a2));
     CHECK(h1 == lz_mesh_accel_hash(a3));
-    lz_mesh_accel_force_width4(1);
+    lz_mesh_accel_prefer_width8(1);
     lz_mesh_accel *b1 = lz_mesh_accel_build(&m, 1), *b2 = lz_mesh_accel_build(&m, 2);
-    lz_mesh_accel_force_width4(0);
+    lz_mesh_accel_prefer_width8(0);
     CHECK(lz_mesh_accel_hash(b1) == lz_mesh_accel_hash(b2));
     lz_mesh_accel_free(b1);
     lz_mesh_accel_free(b2);
@@ -503,7 +502,9 @@ TEST(bvh_mesh_kernels_agree_bit_for_bit)
     lz_mesh_accel_force_width4(1);
     lz_mesh_accel *a4 = lz_mesh_accel_build(&m, 1);
     lz_mesh_accel_force_width4(0);
+    lz_mesh_accel_prefer_width8(1);
     lz_mesh_accel *aw = lz_mesh_accel_build(&m, 1);
+    lz_mesh_accel_prefer_width8(0);
     CHECK_EQ(lz_mesh_accel_width(a4), 4);
     int bad = 0, hits = 0;
     for (int i = 0; i < 3000; i++) {

@@ -386,3 +386,31 @@ TEST(meshio_shared_models)
     if (!found)
         printf("    skipped: no models in %s (set LUZ_MODELS)\n", dir);
 }
+
+TEST(meshio_frame_unit_cube)
+{
+    /* The unit cube: centre 0.5, radius sqrt(3)/2; vertical half-angle atan(tan 22.5 deg * 3/4);
+     * distance r / sin(that) * 1.05 = 3.06507143 along (0.4, 0.5, -1) / |(0.4, 0.5, -1)|. */
+    float v[24];
+    for (int i = 0; i < 8; i++) {
+        v[3 * i] = (float)(i & 1);
+        v[3 * i + 1] = (float)((i >> 1) & 1);
+        v[3 * i + 2] = (float)((i >> 2) & 1);
+    }
+    lz_mesh m;
+    memset(&m, 0, sizeof m);
+    m.nverts = 8;
+    m.verts = v;
+    lz_mesh_frame f;
+    CHECK(lz_mesh_frame_compute(&m, 4.0 / 3.0, &f));
+    CHECK_NEAR(f.location.x, 1.532502317322732, 1e-12);
+    CHECK_NEAR(f.location.y, 1.7906278966534146, 1e-12);
+    CHECK_NEAR(f.location.z, -2.081255793306829, 1e-12);
+    CHECK_NEAR(f.look_at.x, 0.5, 0);
+    CHECK_NEAR(f.look_at.z, 0.5, 0);
+    CHECK_NEAR(f.floor_y, 0.0, 0);
+    CHECK_NEAR(f.angle_deg, 45.0, 0);
+    CHECK(f.light.y > f.location.y);
+    m.nverts = 0;
+    CHECK(!lz_mesh_frame_compute(&m, 4.0 / 3.0, &f));
+}

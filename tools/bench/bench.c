@@ -15,7 +15,7 @@
  *
  * Embree is only ever linked into this program, never into luz.
  *
- * Usage: bench [--models DIR] [--runs N] [--mesh NAME]...
+ * Usage: bench [--models DIR] [--runs N] [--mesh NAME]... [--width8]
  */
 #include <math.h>
 #include <pthread.h>
@@ -630,8 +630,10 @@ int main(int argc, char **argv)
             g_runs = atoi(argv[++i]);
         else if (strcmp(argv[i], "--mesh") == 0 && i + 1 < argc && nonly < 8)
             only[nonly++] = argv[++i];
+        else if (strcmp(argv[i], "--width8") == 0)
+            lz_mesh_accel_prefer_width8(1); /* 8-wide AVX2 nodes where the CPU has AVX2 */
         else {
-            fprintf(stderr, "usage: %s [--models DIR] [--runs N] [--mesh NAME]...\n", argv[0]);
+            fprintf(stderr, "usage: %s [--models DIR] [--runs N] [--mesh NAME]... [--width8]\n", argv[0]);
             return 2;
         }
     }
