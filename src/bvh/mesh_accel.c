@@ -17,15 +17,18 @@
  * the same way for every triangle that shares them, and the three 2D edge
  * functions decide inside/outside with exact sign symmetry, so a ray through
  * a shared edge or vertex of a closed mesh always hits one of its triangles.
- * Only the accepted triangle is then recomputed in double from the mesh's
- * own vertices and the caller's double ray, for the t, u, v it reports.
- * There is no epsilon: the caller's tmin keeps secondary rays off their
- * surface (geom.h).
+ * Each candidate the float test accepts is then recomputed in double from
+ * the same float vertices and the caller's double ray: that t is compared
+ * with the caller's tmin/tmax and reported with its u, v, so a surface's
+ * own float rounding never passes for a hit.  There is no epsilon: the
+ * caller's tmin keeps secondary rays off their surface (geom.h).
  *
  * Kernels: the portable C99 kernels are always compiled; with SSE2 (every
  * x86-64 build, unless LZ_NO_SIMD) the same arithmetic runs 4 lanes at a
  * time.  Both do the same float operations in the same order, so they give
- * bit-identical results; contraction to FMA is turned off for that.
+ * bit-identical results (tested); contraction to FMA is turned off for that.
+ * Optional 8-wide AVX2 nodes (lz_mesh_accel_prefer_width8) visit the same
+ * leaves with the same tests.
  */
 #include "bvh/bvh.h"
 

@@ -13,9 +13,18 @@
  * pthreads taking 4096-ray chunks from an atomic counter, FTZ/DAZ on, time
  * from thread creation to join, 1 warm-up and the median of 5 runs.
  *
+ * luz and Embree runs alternate, so both see the same load on a shared
+ * machine; besides RAYS.md's wall-clock Mrays/s the table gives Mrays per
+ * CPU-second of the tracing threads, and builds are also timed in CPU time,
+ * which other jobs on the machine disturb less.  Memory is everything luz
+ * holds for the mesh (its arrays) and the tree, over the triangle count;
+ * Embree's is what its memory monitor reports plus the 12 bytes a vertex and
+ * a triangle of the arrays it shares.
+ *
  * Embree is only ever linked into this program, never into luz.
  *
  * Usage: bench [--models DIR] [--runs N] [--mesh NAME]... [--width8]
+ *   --width8  luz's 8-wide AVX2 nodes (opt-in) instead of the default 4-wide
  */
 #include <math.h>
 #include <pthread.h>
