@@ -274,9 +274,11 @@ static uint32_t split_middle(builder *B, const task *t, task *l, task *r)
 
 /* Bins of one node on the three axes. */
 typedef struct binset {
-    float lo[3][NBINS][4], hi[3][NBINS][4];
+    float box[3][NBINS][8]; /* a bin's lower corner in [0..3], upper in [4..7]: one 32-byte run */
     uint32_t n[3][NBINS];
 } binset;
+#define lo_of(s, a, k) (&(s)->box[a][k][0])
+#define hi_of(s, a, k) (&(s)->box[a][k][4])
 
 typedef struct binjob {
     const lzb_prim *refs;
@@ -290,8 +292,8 @@ static void bins_clear(binset *s, int nb)
     for (int a = 0; a < 3; a++)
         for (int k = 0; k < nb; k++) {
             for (int c = 0; c < 4; c++) {
-                s->lo[a][k][c] = HUGE_VALF;
-                s->hi[a][k][c] = -HUGE_VALF;
+                lo_of(s, a, k)[c] = HUGE_VALF;
+                hi_of(s, a, k)[c] = -HUGE_VALF;
             }
             s->n[a][k] = 0;
         }
@@ -302,8 +304,8 @@ static void bins_merge(binset *d, const binset *s, int nb)
     for (int a = 0; a < 3; a++)
         for (int k = 0; k < nb; k++) {
             for (int c = 0; c < 3; c++) {
-                d->lo[a][k][c] = fmin_keep(s->lo[a][k][c], d->lo[a][k][c]);
-                d->hi[a][k][c] = fmax_keep(s->hi[a][k][c], d->hi[a][k][c]);
+                lo_of(d, a, k)[c] = fmin_keep(lo_of(s, a, k)[c], lo_of(d, a, k)[c]);
+                hi_of(d, a, k)[c] = fmax_keep(hi_of(s, a, k)[c], hi_of(d, a, k)[c]);
             }
             d->n[a][k] += s->n[a][k];
         }
@@ -322,26 +324,49 @@ static void bin_range(const binjob *j, uint32_t b, uint32_t e, binset *s)
      * load-min-store updates.
      */
     binset *s2 = NULL, local;
+    uint32_t i = b;
     if (e - b >= 512) {
         s2 = &local;
         bins_clear(s2, nb);
-    }
-    for (uint32_t i = b; i < e; i++) {
-        binset *dst = (s2 && (i & 1)) ? s2 : s;
-        const lzb_prim *pr = &j->refs[i];
+        /* Two primitives an iteration, one into each set: independent chains. */
+        for (; i + 1 < e; i += 2) {
+            const lzb_prim *p0 = &j->refs[i], *p1 = &j->refs[i + 1];
 #if defined(__GNUC__)
-        __builtin_prefetch(pr + 16);
+            __builtin_prefetch(p0 + 16);
 #endif
+            __m128 lo0 = _mm_loadu_ps(p0->lo), hi0 = _mm_loadu_ps(p0->hi);
+            __m128 lo1 = _mm_loadu_ps(p1->lo), hi1 = _mm_loadu_ps(p1->hi);
+            __m128 f0 = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(lo0, hi0), cmin), scale);
+            __m128 f1 = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(lo1, hi1), cmin), scale);
+            f0 = _mm_min_ps(_mm_max_ps(f0, zero), top);
+            f1 = _mm_min_ps(_mm_max_ps(f1, zero), top);
+            int k0[4], k1[4];
+            _mm_storeu_si128((__m128i *)k0, _mm_cvttps_epi32(f0));
+            _mm_storeu_si128((__m128i *)k1, _mm_cvttps_epi32(f1));
+            for (int a = 0; a < 3; a++) {
+                float *bl0 = lo_of(s, a, k0[a]), *bh0 = hi_of(s, a, k0[a]);
+                float *bl1 = lo_of(s2, a, k1[a]), *bh1 = hi_of(s2, a, k1[a]);
+                _mm_storeu_ps(bl0, _mm_min_ps(lo0, _mm_loadu_ps(bl0)));
+                _mm_storeu_ps(bh0, _mm_max_ps(hi0, _mm_loadu_ps(bh0)));
+                _mm_storeu_ps(bl1, _mm_min_ps(lo1, _mm_loadu_ps(bl1)));
+                _mm_storeu_ps(bh1, _mm_max_ps(hi1, _mm_loadu_ps(bh1)));
+                s->n[a][k0[a]]++;
+                s2->n[a][k1[a]]++;
+            }
+        }
+    }
+    for (; i < e; i++) {
+        const lzb_prim *pr = &j->refs[i];
         __m128 lo = _mm_loadu_ps(pr->lo), hi = _mm_loadu_ps(pr->hi);
         __m128 f = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(lo, hi), cmin), scale);
         f = _mm_min_ps(_mm_max_ps(f, zero), top); /* a NaN becomes 0, as in bin_of */
         int k[4];
         _mm_storeu_si128((__m128i *)k, _mm_cvttps_epi32(f));
         for (int a = 0; a < 3; a++) {
-            float *bl = dst->lo[a][k[a]], *bh = dst->hi[a][k[a]];
+            float *bl = lo_of(s, a, k[a]), *bh = hi_of(s, a, k[a]);
             _mm_storeu_ps(bl, _mm_min_ps(lo, _mm_loadu_ps(bl))); /* NaN in lo: keeps the bin */
             _mm_storeu_ps(bh, _mm_max_ps(hi, _mm_loadu_ps(bh)));
-            dst->n[a][k[a]]++;
+            s->n[a][k[a]]++;
         }
     }
     if (s2)
@@ -351,7 +376,7 @@ static void bin_range(const binjob *j, uint32_t b, uint32_t e, binset *s)
         const lzb_prim *pr = &j->refs[i];
         for (int a = 0; a < 3; a++) {
             int k = bin_of(cent(pr, a), j->cmin[a], j->scale[a], nb);
-            float *bl = s->lo[a][k], *bh = s->hi[a][k];
+            float *bl = lo_of(s, a, k), *bh = hi_of(s, a, k);
             for (int c = 0; c < 3; c++) {
                 bl[c] = fmin_keep(pr->lo[c], bl[c]);
                 bh[c] = fmax_keep(pr->hi[c], bh[c]);
@@ -382,8 +407,8 @@ static void pbin_run(void *ctx, uint32_t c)
 static void bin_box(const binset *s, int a, int k, fbox *out)
 {
     for (int c = 0; c < 3; c++) {
-        out->lo[c] = s->lo[a][k][c];
-        out->hi[c] = s->hi[a][k][c];
+        out->lo[c] = lo_of(s, a, k)[c];
+        out->hi[c] = hi_of(s, a, k)[c];
     }
 }
 
