@@ -662,3 +662,73 @@ TEST(bvh_generic_empty_and_flat_boxes)
     CHECK_EQ(s.best, 0);
     lz_bvh_free(b);
 }
+
+/* ---- the scene's top level (scene/accel.c) against a plain loop over the objects ---- */
+
+#include "geom/geom.h"
+#include "scene/accel.h"
+
+TEST(bvh_scene_accel_vs_loop)
+{
+    rng_state = 31;
+    lz_scene *s = lz_scene_new();
+    CHECK(s != NULL);
+    lz_object o;
+    for (int i = 0; i < 3000; i++) {
+        memset(&o, 0, sizeof o);
+        o.shape = LZ_SHAPE_SPHERE;
+        o.u.sphere.centre = v3(rnd_in(-10, 10), rnd_in(-10, 10), rnd_in(-10, 10));
+        o.u.sphere.radius = rnd_in(0.05, 0.4);
+        o.flags = (i % 7 == 0) ? LZ_OBJ_NO_SHADOW : 0;
+        CHECK(lz_scene_add_object(s, &o) >= 0);
+        if (i % 500 == 0)
+            CHECK(lz_scene_add_object(s, &o) >= 0); /* an exact twin: ties go to the lower id */
+    }
+    memset(&o, 0, sizeof o);
+    o.shape = LZ_SHAPE_PLANE; /* unbounded: kept beside the tree */
+    o.u.plane.normal = v3(0, 1, 0);
+    o.u.plane.d = -9.0;
+    CHECK(lz_scene_add_object(s, &o) >= 0);
+    CHECK(lz_scene_commit(s, 2));
+    int bad = 0, hits = 0;
+    for (int i = 0; i < 3000; i++) {
+        lz_ray r;
+        if (i < 6) {
+            /* Straight at a twin's centre: both are hit at the same t. */
+            r.o = v3(0, 0, -40);
+            /* Sphere 500k has id 501k (k twins before it); its twin follows it. */
+            r.d = v3_norm(v3_sub(s->objects[(size_t)i * 501]->u.sphere.centre, r.o));
+        } else {
+            r.o = v3(rnd_in(-12, 12), rnd_in(-12, 12), rnd_in(-12, 12));
+            r.d = rnd_dir();
+        }
+        double tmin = 1e-4, tmax = (i % 4 == 0) ? rnd_in(1, 20) : HUGE_VAL;
+        /* Brute force: first object in order wins ties, as the placeholder loop did. */
+        lz_hit best;
+        memset(&best, 0, sizeof best);
+        int found = 0;
+        double bt = tmax;
+        int occl = 0;
+        for (size_t k = 0; k < s->nobjects; k++) {
+            lz_hit h;
+            if (lz_geom_intersect(s->objects[k], &r, tmin, bt, &h)) {
+                best = h;
+                best.obj = s->objects[k];
+                bt = h.t;
+                found = 1;
+            }
+            if (!(s->objects[k]->flags & LZ_OBJ_NO_SHADOW) && lz_geom_intersect(s->objects[k], &r, tmin, tmax, &h))
+                occl = 1;
+        }
+        lz_hit h;
+        int f = lz_scene_closest(s, &r, tmin, tmax, 0, &h);
+        hits += f;
+        if (f != found || (f && (h.t != best.t || h.obj != best.obj)))
+            bad++;
+        if (lz_scene_occluded(s, &r, tmin, tmax, LZ_OBJ_NO_SHADOW, 0) != occl)
+            bad++;
+    }
+    CHECK(hits > 1000);
+    CHECK_EQ(bad, 0);
+    lz_scene_free(s);
+}
