@@ -99,20 +99,30 @@ run_one() {
     fi
     scene=$SCENES/$name.pov
     base=$OUT/$name
+    # HDR mode: +FE in the options makes both renderers write OpenEXR (half floats,
+    # unclamped), compared with imgdiff --hdr (relative error above 1).
+    ext=ppm hdr=
+    case ",$popts," in *,+FE,*) ext=exr hdr=--hdr ;; esac
+    if [ $ext = exr ] && [ "$mode" != references ] && ! "$LUZ" --version 2>/dev/null | grep -q 'openexr yes'; then
+        echo "R_status=SKIP" >"$base.res"
+        printf 'SKIP %-24s (this luz is built without OpenEXR)\n' "$name"
+        return 0
+    fi
     pov_ms=- luz_ms=- status=FAIL note= metrics= json=
     rm -f "$base.res" "$base.pov.png" "$base.luz.png" "$base.diff.png"
 
     if [ "$mode" = references ]; then
-        if xc_render_pov "$scene" "$base.pov.ppm" "$w" "$h" "$popts" "$base.pov.log" &&
-            xc_strip_ppm "$base.pov.ppm" "$base.ref.ppm" &&
-            gzip -9 -n -c "$base.ref.ppm" >"$REFDIR/$name.ppm.gz"; then
+        if xc_render_pov "$scene" "$base.pov.$ext" "$w" "$h" "$popts" "$base.pov.log" &&
+            { [ $ext = exr ] && cp "$base.pov.exr" "$base.ref.exr" ||
+                xc_strip_ppm "$base.pov.ppm" "$base.ref.ppm"; } &&
+            gzip -9 -n -c "$base.ref.$ext" >"$REFDIR/$name.$ext.gz"; then
             status=PASS
-            note="$(wc -c <"$REFDIR/$name.ppm.gz" | tr -d ' ') bytes"
+            note="$(wc -c <"$REFDIR/$name.$ext.gz" | tr -d ' ') bytes"
         else
             note="povray failed: $(xc_log_head "$base.pov.log" 3 | tr '\n' ' ')"
         fi
         pov_ms=$XC_MS
-        printf '%-4s %-24s ref %s  pov %s  %s\n' "$status" "$name" "$REFDIR/$name.ppm.gz" \
+        printf '%-4s %-24s ref %s  pov %s  %s\n' "$status" "$name" "$REFDIR/$name.$ext.gz" \
             "$(xc_fmt_ms "$pov_ms")" "$note"
         { echo "R_status=$status"; echo "R_name=$name"; } >"$base.res"
         return 0
@@ -121,21 +131,21 @@ run_one() {
     # The POV-Ray side: live render or the committed reference.
     pov_ok=1
     if [ "$mode" = live ]; then
-        if xc_render_pov "$scene" "$base.pov.ppm" "$w" "$h" "$popts" "$base.pov.log"; then
+        if xc_render_pov "$scene" "$base.pov.$ext" "$w" "$h" "$popts" "$base.pov.log"; then
             pov_ok=0
         else
             note="povray failed: $(xc_log_head "$base.pov.log" 4 | tr '\n' ' ')"
         fi
         pov_ms=$XC_MS
-    elif [ -f "$REFDIR/$name.ppm.gz" ]; then
-        gunzip -c "$REFDIR/$name.ppm.gz" >"$base.pov.ppm" && pov_ok=0
+    elif [ -f "$REFDIR/$name.$ext.gz" ]; then
+        gunzip -c "$REFDIR/$name.$ext.gz" >"$base.pov.$ext" && pov_ok=0
         pov_ms=ref
     else
-        note="no reference $REFDIR/$name.ppm.gz (run make references)"
+        note="no reference $REFDIR/$name.$ext.gz (run make references)"
     fi
 
     # The luz side.
-    xc_render_luz "$scene" "$base.luz.ppm" "$w" "$h" "$base.luz.log" "$popts"
+    xc_render_luz "$scene" "$base.luz.$ext" "$w" "$h" "$base.luz.log" "$popts"
     luz_st=$?
     luz_ms=$XC_MS
     if [ $luz_st -ne 0 ]; then
@@ -151,7 +161,7 @@ run_one() {
         cache:*) set -- "$@" --allow "${allow#cache:}" ;;
         *) set -- "$@" --allow "$allow" ;;
         esac
-        res=$("$IMGDIFF" --diff "$base.diff.png" --json "$@" "$base.pov.ppm" "$base.luz.ppm" 2>"$base.diff.log")
+        res=$("$IMGDIFF" --diff "$base.diff.png" --json $hdr "$@" "$base.pov.$ext" "$base.luz.$ext" 2>"$base.diff.log")
         dst=$?
         metrics=$(printf '%s\n' "$res" | awk '/^imgdiff: / { sub(/^imgdiff: [^ ]* vs [^ ]* /, ""); sub(/ (PASS|FAIL)$/, ""); print; exit }')
         json=$(printf '%s\n' "$res" | awk '/^[{]/ { print; exit }')
@@ -163,8 +173,8 @@ run_one() {
         case $allow in cache:*) [ $status = PASS ] && check_cache_pixels ;; esac
     fi
     # Web-viewable images (sRGB-encoded, so dark linear values are visible).
-    [ -s "$base.pov.ppm" ] && "$IMGDIFF" --convert "$base.pov.ppm" "$base.pov.png" --srgb >/dev/null 2>&1
-    [ -s "$base.luz.ppm" ] && "$IMGDIFF" --convert "$base.luz.ppm" "$base.luz.png" --srgb >/dev/null 2>&1
+    [ -s "$base.pov.$ext" ] && "$IMGDIFF" --convert "$base.pov.$ext" "$base.pov.png" --srgb >/dev/null 2>&1
+    [ -s "$base.luz.$ext" ] && "$IMGDIFF" --convert "$base.luz.$ext" "$base.luz.png" --srgb >/dev/null 2>&1
 
     thr="max_abs=$maxabs max_over2=$maxover2 allow=$allow"
     {
@@ -287,12 +297,14 @@ for n in $names; do echo "$n"; done |
 t_end=$(xc_now_ms)
 total=$(xc_fmt_ms $((t_end - t_start)))
 
-passed=0 failed=0 failnames=
+passed=0 failed=0 skipped=0 failnames=
 for n in $names; do
     R_status=FAIL
     [ -f "$OUT/$n.res" ] && . "./$OUT/$n.res"
     if [ "$R_status" = PASS ]; then
         passed=$((passed + 1))
+    elif [ "$R_status" = SKIP ]; then
+        skipped=$((skipped + 1))
     else
         failed=$((failed + 1))
         failnames="$failnames $n"
@@ -304,10 +316,15 @@ if [ "$mode" = references ]; then
         {
             echo "POV-Ray $ver"
             echo "command: povray +ISCENE.pov +ONAME.ppm +W<w> +H<h> -A -D -GA +FP16 File_Gamma=1.0 +WT1 (comment lines stripped, gzip -9 -n)"
+            echo "HDR scenes (+FE in the manifest): the same command with +FE, written as NAME.exr.gz"
         } >"$REFDIR/VERSION"
     fi
-    echo "references: $(du -ck "$REFDIR"/*.ppm.gz 2>/dev/null | tail -n 1 | cut -f1) KiB in $REFDIR, total time $total"
+    echo "references: $(du -ck "$REFDIR"/*.gz 2>/dev/null | tail -n 1 | cut -f1) KiB in $REFDIR, total time $total"
+    if [ $skipped -gt 0 ]; then
+    echo "$passed passed, $failed failed, $skipped skipped"
+else
     echo "$passed passed, $failed failed"
+fi
     [ $failed -eq 0 ]
     exit $?
 fi
@@ -382,5 +399,9 @@ html=$OUT/index.html
 echo "report: $html (total time $total; table in $OUT/summary.txt)"
 [ -n "$failnames" ] && echo "failed:$failnames"
 [ "$mode" = refs ] && echo "(compared against committed references, not a live POV-Ray)"
-echo "$passed passed, $failed failed"
+if [ $skipped -gt 0 ]; then
+    echo "$passed passed, $failed failed, $skipped skipped"
+else
+    echo "$passed passed, $failed failed"
+fi
 [ $failed -eq 0 ]
