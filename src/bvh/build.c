@@ -37,7 +37,7 @@
 /* Past this depth the builder halves ranges by index so depth stays bounded. */
 #define MAX_SAH_DEPTH 64
 
-float lzb_round_down(double v)
+float lz_sah_round_down(double v)
 {
     float f = (float)v;
     if ((double)f > v)
@@ -45,7 +45,7 @@ float lzb_round_down(double v)
     return f;
 }
 
-float lzb_round_up(double v)
+float lz_sah_round_up(double v)
 {
     float f = (float)v;
     if ((double)f < v)
@@ -53,7 +53,7 @@ float lzb_round_up(double v)
     return f;
 }
 
-void *lzb_alloc(size_t n)
+void *lz_sah_alloc(size_t n)
 {
     void *p = NULL;
     if (n == 0)
@@ -73,7 +73,7 @@ void *lzb_alloc(size_t n)
     return p;
 }
 
-int lzb_threads(int threads)
+int lz_sah_threads(int threads)
 {
     if (threads > 0)
         return threads;
@@ -106,7 +106,7 @@ static void *pfor_worker(void *arg)
     return NULL;
 }
 
-int lzb_parallel_for(int threads, uint32_t n, void (*fn)(void *ctx, uint32_t i), void *ctx)
+int lz_sah_parallel_for(int threads, uint32_t n, void (*fn)(void *ctx, uint32_t i), void *ctx)
 {
     pfor p;
     p.fn = fn;
@@ -178,9 +178,9 @@ typedef struct task {
 } task;
 
 typedef struct builder {
-    lzb_prim *refs;
+    lz_sah_prim *refs;
     uint32_t *idx;
-    lzb_params p;
+    lz_sah_params p;
     /* Top phase: subtrees at most this large are deferred to the pool. */
     uint32_t defer_below;
     task *pending;
@@ -190,7 +190,7 @@ typedef struct builder {
     int in_top;  /* 1 while the calling thread builds the top of the tree */
 } builder;
 
-static inline float cent(const lzb_prim *pr, int axis) { return pr->lo[axis] + pr->hi[axis]; }
+static inline float cent(const lz_sah_prim *pr, int axis) { return pr->lo[axis] + pr->hi[axis]; }
 
 /* Leaf tests for n primitives; block is 1 or 4 in practice, so avoid the division then. */
 static inline double blocks(uint32_t n, uint32_t block)
@@ -215,7 +215,7 @@ static inline int bin_of(float c, float cmin, float scale, int nb)
 
 /* A growable node array: the top of the tree has one, each task another. */
 typedef struct narr {
-    lzb_node *p;
+    lz_sah_node *p;
     uint32_t n, cap;
     int oom;
 } narr;
@@ -227,7 +227,7 @@ static uint32_t narr_alloc(narr *a)
 {
     if (a->n == a->cap) {
         uint32_t nc = a->cap ? 2 * a->cap : 256;
-        lzb_node *np = realloc(a->p, (size_t)nc * sizeof *np);
+        lz_sah_node *np = realloc(a->p, (size_t)nc * sizeof *np);
         if (!np) {
             a->oom = 1;
             return UINT32_MAX;
@@ -243,7 +243,7 @@ static uint32_t make_leaf(builder *B, const task *t, narr *out)
     uint32_t me = narr_alloc(out);
     if (me == UINT32_MAX)
         return 0;
-    lzb_node *n = &out->p[me];
+    lz_sah_node *n = &out->p[me];
     memcpy(n->lo, t->bounds.lo, sizeof n->lo);
     memcpy(n->hi, t->bounds.hi, sizeof n->hi);
     n->a = t->b;
@@ -263,7 +263,7 @@ static uint32_t split_middle(builder *B, const task *t, task *l, task *r)
         fbox_empty(cb[s]);
     }
     for (uint32_t i = t->b; i < t->e; i++) {
-        const lzb_prim *pr = &B->refs[i];
+        const lz_sah_prim *pr = &B->refs[i];
         int s = i >= m;
         float c[3] = { cent(pr, 0), cent(pr, 1), cent(pr, 2) };
         fbox_grow(bx[s], pr->lo, pr->hi);
@@ -281,7 +281,7 @@ typedef struct binset {
 #define hi_of(s, a, k) (&(s)->box[a][k][4])
 
 typedef struct binjob {
-    const lzb_prim *refs;
+    const lz_sah_prim *refs;
     uint32_t b, e;
     int nb;
     float cmin[4], scale[4];
@@ -330,7 +330,7 @@ static void bin_range(const binjob *j, uint32_t b, uint32_t e, binset *s)
         bins_clear(s2, nb);
         /* Two primitives an iteration, one into each set: independent chains. */
         for (; i + 1 < e; i += 2) {
-            const lzb_prim *p0 = &j->refs[i], *p1 = &j->refs[i + 1];
+            const lz_sah_prim *p0 = &j->refs[i], *p1 = &j->refs[i + 1];
 #if defined(__GNUC__)
             __builtin_prefetch(p0 + 16);
 #endif
@@ -356,7 +356,7 @@ static void bin_range(const binjob *j, uint32_t b, uint32_t e, binset *s)
         }
     }
     for (; i < e; i++) {
-        const lzb_prim *pr = &j->refs[i];
+        const lz_sah_prim *pr = &j->refs[i];
         __m128 lo = _mm_loadu_ps(pr->lo), hi = _mm_loadu_ps(pr->hi);
         __m128 f = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(lo, hi), cmin), scale);
         f = _mm_min_ps(_mm_max_ps(f, zero), top); /* a NaN becomes 0, as in bin_of */
@@ -373,7 +373,7 @@ static void bin_range(const binjob *j, uint32_t b, uint32_t e, binset *s)
         bins_merge(s, s2, nb);
 #else
     for (uint32_t i = b; i < e; i++) {
-        const lzb_prim *pr = &j->refs[i];
+        const lz_sah_prim *pr = &j->refs[i];
         for (int a = 0; a < 3; a++) {
             int k = bin_of(cent(pr, a), j->cmin[a], j->scale[a], nb);
             float *bl = lo_of(s, a, k), *bh = hi_of(s, a, k);
@@ -449,7 +449,7 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
         binset *sets = malloc(nch * sizeof *sets);
         if (sets) {
             pbin p = { &j, sets, (nprim + nch - 1) / nch };
-            lzb_parallel_for(B->threads, nch, pbin_run, &p);
+            lz_sah_parallel_for(B->threads, nch, pbin_run, &p);
             for (uint32_t c = 0; c < nch; c++)
                 bins_merge(&bs, &sets[c], nb);
             free(sets);
@@ -508,7 +508,7 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
     uint32_t i = t->b, jj = t->e;
     fbox_empty(&l->cbounds);
     fbox_empty(&r->cbounds);
-    lzb_prim *refs = B->refs;
+    lz_sah_prim *refs = B->refs;
 #if LZB_SSE
     /* The same bins as the binning: lane a of (lo + hi), then bin_of. */
     __m128 lmin = _mm_set1_ps(HUGE_VALF), lmax = _mm_set1_ps(-HUGE_VALF);
@@ -536,7 +536,7 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
         }
         if (i >= jj)
             break;
-        lzb_prim tmp = refs[i];
+        lz_sah_prim tmp = refs[i];
         refs[i] = refs[jj - 1];
         refs[jj - 1] = tmp;
     }
@@ -570,7 +570,7 @@ static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made
         if (i >= jj)
             break;
         /* refs[i] goes right, refs[jj-1] goes left: swap them (their centroids are counted next pass). */
-        lzb_prim tmp = refs[i];
+        lz_sah_prim tmp = refs[i];
         refs[i] = refs[jj - 1];
         refs[jj - 1] = tmp;
     }
@@ -648,7 +648,7 @@ static void build_pending(void *ctx, uint32_t i)
      * Large reservations are mapped lazily, so only the pages used cost. */
     narr *a = &pc->arrs[i];
     a->cap = 2 * (t->e - t->b) - 1;
-    a->p = lzb_alloc((size_t)a->cap * sizeof *a->p);
+    a->p = lz_sah_alloc((size_t)a->cap * sizeof *a->p);
     if (!a->p) {
         a->cap = 0;
         a->oom = 1;
@@ -657,7 +657,7 @@ static void build_pending(void *ctx, uint32_t i)
     build_rec(pc->B, t, 0, a);
 }
 
-int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_params *p)
+int lz_sah_build(lz_sah_tree *t, lz_sah_prim *prims, uint32_t n, int threads, const lz_sah_params *p)
 {
     memset(t, 0, sizeof *t);
     t->n = n;
@@ -665,7 +665,7 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
         return 1;
     if (n >= (1u << 29))
         return 0;
-    t->idx = lzb_alloc((size_t)n * sizeof *t->idx);
+    t->idx = lz_sah_alloc((size_t)n * sizeof *t->idx);
     if (!t->idx)
         return 0;
     builder B;
@@ -684,14 +684,14 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
     fbox_empty(&root.bounds);
     fbox_empty(&root.cbounds);
     for (uint32_t i = 0; i < n; i++) {
-        lzb_prim *r = &prims[i];
+        lz_sah_prim *r = &prims[i];
         r->id = i;
         r->pad = 0;
         float c[3] = { cent(r, 0), cent(r, 1), cent(r, 2) };
         fbox_grow(&root.bounds, r->lo, r->hi);
         fbox_grow(&root.cbounds, c, c);
     }
-    threads = lzb_threads(threads);
+    threads = lz_sah_threads(threads);
     int top = threads > 1 && n > 4096;
     B.defer_below = top ? n / (16u * (uint32_t)threads) : 0;
     if (B.defer_below < 1024)
@@ -700,7 +700,7 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
     memset(&topa, 0, sizeof topa);
     if (!top) {
         topa.cap = 2 * n - 1;
-        topa.p = lzb_alloc((size_t)topa.cap * sizeof *topa.p);
+        topa.p = lz_sah_alloc((size_t)topa.cap * sizeof *topa.p);
         if (!topa.p)
             topa.cap = 0;
     }
@@ -716,7 +716,7 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
             oom = 1;
         } else {
             pending_ctx pc = { &B, arrs };
-            lzb_parallel_for(threads, B.npending, build_pending, &pc);
+            lz_sah_parallel_for(threads, B.npending, build_pending, &pc);
         }
     }
     /* Concatenate: the top array, then each task's in task order. */
@@ -726,7 +726,7 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
         total += arrs[k].n;
     }
     if (!oom && total < PENDING_MIN) {
-        t->nodes = lzb_alloc((size_t)total * sizeof *t->nodes);
+        t->nodes = lz_sah_alloc((size_t)total * sizeof *t->nodes);
         t->nnodes = (uint32_t)total;
     }
     if (t->nodes) {
@@ -738,7 +738,7 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
                 o += arrs[k].n;
             }
             for (uint32_t i = 0; i < topa.n; i++) {
-                lzb_node nd = topa.p[i];
+                lz_sah_node nd = topa.p[i];
                 if (!(nd.b & LZB_LEAF)) {
                     if (nd.a >= PENDING_MIN)
                         nd.a = off[nd.a - PENDING_MIN];
@@ -748,9 +748,9 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
                 t->nodes[i] = nd;
             }
             for (uint32_t k = 0; k < B.npending; k++) {
-                lzb_node *dst = t->nodes + off[k];
+                lz_sah_node *dst = t->nodes + off[k];
                 for (uint32_t i = 0; i < arrs[k].n; i++) {
-                    lzb_node nd = arrs[k].p[i];
+                    lz_sah_node nd = arrs[k].p[i];
                     if (!(nd.b & LZB_LEAF)) {
                         nd.a += off[k];
                         nd.b += off[k];
@@ -770,13 +770,13 @@ int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_p
     free(topa.p);
     free(B.pending);
     if (!t->nodes) {
-        lzb_free(t);
+        lz_sah_free(t);
         return 0;
     }
     return 1;
 }
 
-void lzb_free(lzb_tree *t)
+void lz_sah_free(lz_sah_tree *t)
 {
     free(t->nodes);
     free(t->idx);

@@ -19,53 +19,53 @@
  * builder sets id to the primitive's index and reorders the array (it moves
  * boxes with their ids so that partitions stream through memory).
  */
-typedef struct lzb_prim {
+typedef struct lz_sah_prim {
     float lo[3];
     uint32_t id;
     float hi[3];
     uint32_t pad; /* lo and hi are loaded as 4 floats: 16-byte rows */
-} lzb_prim;
+} lz_sah_prim;
 
 #define LZB_LEAF 0x80000000u
 
-typedef struct lzb_node {
+typedef struct lz_sah_node {
     float lo[3], hi[3];
     uint32_t a; /* inner: left child slot; leaf: first index in idx[] */
     uint32_t b; /* inner: right child slot; leaf: LZB_LEAF | count */
-} lzb_node;
+} lz_sah_node;
 
-typedef struct lzb_params {
+typedef struct lz_sah_params {
     uint32_t max_leaf;   /* leaves hold at most this many primitives */
     uint32_t block;      /* leaf cost counts ceil(n/block) tests (4 for SoA triangle leaves) */
     int sah_leaf;        /* 1: make a leaf when it is cheaper than the best split */
     double cost_trav;    /* SAH cost of a node visit relative to one leaf block test */
-} lzb_params;
+} lz_sah_params;
 
-typedef struct lzb_tree {
-    lzb_node *nodes; /* depth-first within each subtree; root at 0 */
+typedef struct lz_sah_tree {
+    lz_sah_node *nodes; /* depth-first within each subtree; root at 0 */
     uint32_t nnodes; /* 2 * leaves - 1 */
     uint32_t *idx;   /* n primitive indices in leaf order */
     uint32_t n;
-} lzb_tree;
+} lz_sah_tree;
 
 /*
  * threads: >= 1.  Returns 0 on out of memory or n >= 2^29.  n == 0 gives an
- * empty tree.  prims is reordered (see lzb_prim).
+ * empty tree.  prims is reordered (see lz_sah_prim).
  */
-int lzb_build(lzb_tree *t, lzb_prim *prims, uint32_t n, int threads, const lzb_params *p);
-void lzb_free(lzb_tree *t);
+int lz_sah_build(lz_sah_tree *t, lz_sah_prim *prims, uint32_t n, int threads, const lz_sah_params *p);
+void lz_sah_free(lz_sah_tree *t);
 
 /* 0 -> the number of online processors (at least 1). */
-int lzb_threads(int threads);
+int lz_sah_threads(int threads);
 
 /* Runs fn(ctx, i) for i in [0, n) on up to `threads` threads (the caller's included). */
-int lzb_parallel_for(int threads, uint32_t n, void (*fn)(void *ctx, uint32_t i), void *ctx);
+int lz_sah_parallel_for(int threads, uint32_t n, void (*fn)(void *ctx, uint32_t i), void *ctx);
 
 /* 64-byte aligned memory (2 MB pages for big blocks where available); free() it. */
-void *lzb_alloc(size_t n);
+void *lz_sah_alloc(size_t n);
 
 /* Rounds a double to a float not above (below) it. */
-float lzb_round_down(double v);
-float lzb_round_up(double v);
+float lz_sah_round_down(double v);
+float lz_sah_round_up(double v);
 
 #endif

@@ -39,7 +39,7 @@ struct lz_bvh {
 #define STACK_MAX 256
 
 /* Depth-first copy: returns the index of the copy of slot s. */
-static uint32_t flatten(lz_bvh *b, const lzb_node *nodes, uint32_t s)
+static uint32_t flatten(lz_bvh *b, const lz_sah_node *nodes, uint32_t s)
 {
     uint32_t me = b->nnodes++;
     gnode *g = &b->nodes[me];
@@ -65,7 +65,7 @@ lz_bvh *lz_bvh_build(const lz_bbox *boxes, uint32_t n, int threads)
     b->n = n;
     if (n == 0)
         return b;
-    lzb_prim *prims = malloc((size_t)n * sizeof *prims);
+    lz_sah_prim *prims = malloc((size_t)n * sizeof *prims);
     if (!prims) {
         free(b);
         return NULL;
@@ -79,13 +79,13 @@ lz_bvh *lz_bvh_build(const lz_bbox *boxes, uint32_t n, int threads)
                 prims[i].lo[k] = prims[i].hi[k] = 0.0f;
                 continue;
             }
-            prims[i].lo[k] = lzb_round_down(lo[k]);
-            prims[i].hi[k] = lzb_round_up(hi[k]);
+            prims[i].lo[k] = lz_sah_round_down(lo[k]);
+            prims[i].hi[k] = lz_sah_round_up(hi[k]);
         }
     }
-    lzb_params p = { 4, 1, 1, 0.5 };
-    lzb_tree t;
-    int ok = lzb_build(&t, prims, n, threads, &p);
+    lz_sah_params p = { 4, 1, 1, 0.5 };
+    lz_sah_tree t;
+    int ok = lz_sah_build(&t, prims, n, threads, &p);
     free(prims);
     if (!ok) {
         free(b);
@@ -94,14 +94,14 @@ lz_bvh *lz_bvh_build(const lz_bbox *boxes, uint32_t n, int threads)
     uint32_t nn = t.nnodes;
     b->nodes = malloc((size_t)nn * sizeof *b->nodes);
     if (!b->nodes) {
-        lzb_free(&t);
+        lz_sah_free(&t);
         free(b);
         return NULL;
     }
     flatten(b, t.nodes, 0);
     b->prim = t.idx; /* keep the index array, free the sparse nodes */
     t.idx = NULL;
-    lzb_free(&t);
+    lz_sah_free(&t);
     return b;
 }
 
@@ -213,7 +213,7 @@ uint64_t lz_bvh_hash(const lz_bvh *b)
     uint64_t h = 1469598103934665603ull;
     if (!b)
         return h;
-    h = lzb_fnv(h, b->nodes, (size_t)b->nnodes * sizeof *b->nodes);
-    h = lzb_fnv(h, b->prim, (size_t)b->n * sizeof *b->prim);
+    h = lz_sah_fnv(h, b->nodes, (size_t)b->nnodes * sizeof *b->nodes);
+    h = lz_sah_fnv(h, b->prim, (size_t)b->n * sizeof *b->prim);
     return h;
 }

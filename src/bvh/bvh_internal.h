@@ -13,7 +13,7 @@
 #include "bvh/bvh.h"
 
 /* FNV-1a over bytes, continuing from h. */
-static inline uint64_t lzb_fnv(uint64_t h, const void *p, size_t n)
+static inline uint64_t lz_sah_fnv(uint64_t h, const void *p, size_t n)
 {
     const unsigned char *c = p;
     for (size_t i = 0; i < n; i++) {

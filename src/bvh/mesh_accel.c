@@ -119,13 +119,13 @@ int lz_mesh_accel_width(const lz_mesh_accel *a) { return a ? a->width : 0; }
 /* ---- build ---- */
 
 typedef struct collapse_ctx {
-    const lzb_tree *t;
+    const lz_sah_tree *t;
     const lz_mesh *m;
     lz_mesh_accel *a;
     uint32_t *leaf_slot; /* block -> binary leaf slot */
 } collapse_ctx;
 
-static double node_area(const lzb_node *n)
+static double node_area(const lz_sah_node *n)
 {
     double dx = (double)n->hi[0] - n->lo[0], dy = (double)n->hi[1] - n->lo[1],
            dz = (double)n->hi[2] - n->lo[2];
@@ -135,7 +135,7 @@ static double node_area(const lzb_node *n)
 }
 
 /* The children a 4-wide node made from binary node slot gets (the rule of collapse()). */
-static int open_children(const lzb_node *nodes, uint32_t slot, uint32_t ch[8], int width)
+static int open_children(const lz_sah_node *nodes, uint32_t slot, uint32_t ch[8], int width)
 {
     int nc = 0;
     if (nodes[slot].b & LZB_LEAF) {
@@ -168,7 +168,7 @@ static int open_children(const lzb_node *nodes, uint32_t slot, uint32_t ch[8], i
     return nc;
 }
 
-static uint32_t count_nodes(const lzb_node *nodes, uint32_t slot, int width)
+static uint32_t count_nodes(const lz_sah_node *nodes, uint32_t slot, int width)
 {
     uint32_t ch[8], c = 1;
     int nc = open_children(nodes, slot, ch, width);
@@ -180,7 +180,7 @@ static uint32_t count_nodes(const lzb_node *nodes, uint32_t slot, int width)
 
 static int32_t collapse(collapse_ctx *c, uint32_t slot, int depth)
 {
-    const lzb_node *nodes = c->t->nodes;
+    const lz_sah_node *nodes = c->t->nodes;
     uint32_t ch[8];
     int nc = open_children(nodes, slot, ch, 4);
     int32_t me = (int32_t)c->a->nnodes++;
@@ -197,7 +197,7 @@ static int32_t collapse(collapse_ctx *c, uint32_t slot, int depth)
             n->child[i] = -1;
             continue;
         }
-        const lzb_node *bn = &nodes[ch[i]];
+        const lz_sah_node *bn = &nodes[ch[i]];
         for (int k = 0; k < 3; k++) {
             n->b[2 * k][i] = bn->lo[k];
             n->b[2 * k + 1][i] = bn->hi[k];
@@ -216,7 +216,7 @@ static int32_t collapse(collapse_ctx *c, uint32_t slot, int depth)
 
 static int32_t collapse8(collapse_ctx *c, uint32_t slot, int depth)
 {
-    const lzb_node *nodes = c->t->nodes;
+    const lz_sah_node *nodes = c->t->nodes;
     uint32_t ch[8];
     int nc = open_children(nodes, slot, ch, 8);
     int32_t me = (int32_t)c->a->nnodes++;
@@ -232,7 +232,7 @@ static int32_t collapse8(collapse_ctx *c, uint32_t slot, int depth)
             n->child[i] = -1;
             continue;
         }
-        const lzb_node *bn = &nodes[ch[i]];
+        const lz_sah_node *bn = &nodes[ch[i]];
         for (int k = 0; k < 3; k++) {
             n->b[2 * k][i] = bn->lo[k];
             n->b[2 * k + 1][i] = bn->hi[k];
@@ -250,11 +250,11 @@ static int32_t collapse8(collapse_ctx *c, uint32_t slot, int depth)
 }
 
 typedef struct fill_ctx {
-    const lzb_tree *t;
+    const lz_sah_tree *t;
     const lz_mesh *m;
     lz_mesh_accel *a;
     const uint32_t *leaf_slot;
-    lzb_prim *prims;
+    lz_sah_prim *prims;
     uint32_t chunk;
 } fill_ctx;
 
@@ -267,7 +267,7 @@ static void fill_blocks(void *vctx, uint32_t ci)
     if (b1 > f->a->nblocks)
         b1 = f->a->nblocks;
     for (uint32_t b = b0; b < b1; b++) {
-        const lzb_node *ln = &f->t->nodes[f->leaf_slot[b]];
+        const lz_sah_node *ln = &f->t->nodes[f->leaf_slot[b]];
         uint32_t cnt = ln->b & ~LZB_LEAF, first = ln->a;
         tri4 *blk = &f->a->blocks[b];
         for (uint32_t j = 0; j < 4; j++) {
@@ -292,7 +292,7 @@ static void tri_boxes(void *vctx, uint32_t ci)
         const uint32_t *ix = &m->tris[3 * (size_t)t];
         const float *p0 = &m->verts[3 * (size_t)ix[0]], *p1 = &m->verts[3 * (size_t)ix[1]],
                     *p2 = &m->verts[3 * (size_t)ix[2]];
-        lzb_prim *pr = &f->prims[t];
+        lz_sah_prim *pr = &f->prims[t];
         for (int k = 0; k < 3; k++) {
             float lo = p0[k], hi = p0[k];
             if (p1[k] < lo) lo = p1[k];
@@ -305,14 +305,14 @@ static void tri_boxes(void *vctx, uint32_t ci)
     }
 }
 
-static void *alloc16(size_t n) { return lzb_alloc(n); }
+static void *alloc16(size_t n) { return lz_sah_alloc(n); }
 
 lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
 {
     lz_mesh_accel *a = calloc(1, sizeof *a);
     if (!a)
         return NULL;
-    threads = lzb_threads(threads);
+    threads = lz_sah_threads(threads);
     /* Indices out of range would read outside verts: such a mesh gets no tree at all. */
     for (size_t i = 0; i < 3 * (size_t)m->ntris; i++)
         if (m->tris[i] >= m->nverts)
@@ -324,15 +324,15 @@ lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
     memset(&f, 0, sizeof f);
     f.m = m;
     f.a = a;
-    f.prims = lzb_alloc((size_t)m->ntris * sizeof *f.prims);
+    f.prims = lz_sah_alloc((size_t)m->ntris * sizeof *f.prims);
     if (!f.prims) {
         free(a);
         return NULL;
     }
-    lzb_parallel_for(threads, (m->ntris + CHUNK - 1) / CHUNK, tri_boxes, &f);
-    lzb_params p = { 4, 4, 0, 1.0 };
-    lzb_tree t;
-    int ok = lzb_build(&t, f.prims, m->ntris, threads, &p);
+    lz_sah_parallel_for(threads, (m->ntris + CHUNK - 1) / CHUNK, tri_boxes, &f);
+    lz_sah_params p = { 4, 4, 0, 1.0 };
+    lz_sah_tree t;
+    int ok = lz_sah_build(&t, f.prims, m->ntris, threads, &p);
     free(f.prims);
     f.prims = NULL;
     if (!ok) {
@@ -360,7 +360,7 @@ lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
         free(c.leaf_slot);
         free(a->nodes);
         free(a->nodes8);
-        lzb_free(&t);
+        lz_sah_free(&t);
         free(a);
         return NULL;
     }
@@ -373,15 +373,15 @@ lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
         free(c.leaf_slot);
         free(a->nodes);
         free(a->nodes8);
-        lzb_free(&t);
+        lz_sah_free(&t);
         free(a);
         return NULL;
     }
     f.t = &t;
     f.leaf_slot = c.leaf_slot;
-    lzb_parallel_for(threads, (a->nblocks + CHUNK - 1) / CHUNK, fill_blocks, &f);
+    lz_sah_parallel_for(threads, (a->nblocks + CHUNK - 1) / CHUNK, fill_blocks, &f);
     free(c.leaf_slot);
-    lzb_free(&t);
+    lz_sah_free(&t);
     return a;
 }
 
@@ -409,10 +409,10 @@ uint64_t lz_mesh_accel_hash(const lz_mesh_accel *a)
     if (!a)
         return h;
     if (a->width == 8)
-        h = lzb_fnv(h, a->nodes8, (size_t)a->nnodes * sizeof *a->nodes8);
+        h = lz_sah_fnv(h, a->nodes8, (size_t)a->nnodes * sizeof *a->nodes8);
     else
-        h = lzb_fnv(h, a->nodes, (size_t)a->nnodes * sizeof *a->nodes);
-    h = lzb_fnv(h, a->blocks, (size_t)a->nblocks * sizeof *a->blocks);
+        h = lz_sah_fnv(h, a->nodes, (size_t)a->nnodes * sizeof *a->nodes);
+    h = lz_sah_fnv(h, a->blocks, (size_t)a->nblocks * sizeof *a->blocks);
     return h;
 }
 
@@ -709,8 +709,8 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
     int sp = 0, found = 0;
     int32_t cur = 0;
 
-    const float tmin = p->tmin > 0 ? lzb_round_down(p->tmin) : (float)p->tmin;
-    float tmax = lzb_round_up(p->tmax);
+    const float tmin = p->tmin > 0 ? lz_sah_round_down(p->tmin) : (float)p->tmin;
+    float tmax = lz_sah_round_up(p->tmax);
 #if LZ_BVH_SSE
     const int simd = !force_portable;
     const __m128 vtmin = _mm_set1_ps(tmin);
@@ -831,7 +831,7 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
                 if (any)
                     return 1;
                 p->tmax = td;
-                tmax = lzb_round_up(td);
+                tmax = lz_sah_round_up(td);
             }
         }
         for (;;) {
@@ -887,8 +887,8 @@ LZ_AVX2_FN static int traverse8(const lz_mesh_accel *a, const mray *q, dray *p, 
     float sd[STACK_MAX];
     int sp = 0, found = 0;
     int32_t cur = 0;
-    const float tmin = p->tmin > 0 ? lzb_round_down(p->tmin) : (float)p->tmin;
-    float tmax = lzb_round_up(p->tmax);
+    const float tmin = p->tmin > 0 ? lz_sah_round_down(p->tmin) : (float)p->tmin;
+    float tmax = lz_sah_round_up(p->tmax);
     const __m128 vtmin = _mm_set1_ps(tmin);
     const __m256 vtmin8 = _mm256_set1_ps(tmin);
     sray sq;
@@ -974,7 +974,7 @@ LZ_AVX2_FN static int traverse8(const lz_mesh_accel *a, const mray *q, dray *p, 
                 if (any)
                     return 1;
                 p->tmax = td;
-                tmax = lzb_round_up(td);
+                tmax = lz_sah_round_up(td);
             }
         }
         for (;;) {

@@ -58,7 +58,7 @@ static const char *match_word(const char *p, const char *end, const char *w)
     return p;
 }
 
-const char *lzm_parse_double(const char *p, const char *end, double *out)
+const char *lz_meshio_parse_double(const char *p, const char *end, double *out)
 {
     const char *start = p;
     int neg = 0;
@@ -148,7 +148,7 @@ const char *lzm_parse_double(const char *p, const char *end, double *out)
     return p;
 }
 
-const char *lzm_parse_int(const char *p, const char *end, int64_t *out)
+const char *lz_meshio_parse_int(const char *p, const char *end, int64_t *out)
 {
     int neg = 0;
     if (p < end && (*p == '+' || *p == '-')) {
@@ -168,7 +168,7 @@ const char *lzm_parse_int(const char *p, const char *end, int64_t *out)
     return p;
 }
 
-int lzm_reserve(lzm_buf *b, size_t n)
+int lz_meshio_reserve(lz_meshio_buf *b, size_t n)
 {
     if (n <= b->cap)
         return 1;
@@ -187,7 +187,7 @@ int lzm_reserve(lzm_buf *b, size_t n)
     return 1;
 }
 
-void lzm_buf_free(lzm_buf *b)
+void lz_meshio_buf_free(lz_meshio_buf *b)
 {
     free(b->p);
     b->p = NULL;
@@ -195,7 +195,7 @@ void lzm_buf_free(lzm_buf *b)
 }
 
 /* Gives back what a grown buffer holds beyond its size. */
-static void shrink(lzm_buf *b)
+static void shrink(lz_meshio_buf *b)
 {
     if (b->p && b->cap > b->n + 1024) {
         void *np = realloc(b->p, (b->n ? b->n : 1) * b->elem);
@@ -206,7 +206,7 @@ static void shrink(lzm_buf *b)
     }
 }
 
-int lzm_finish(lz_mesh *m, lzm_buf *verts, lzm_buf *tris, lzm_buf *normals, lzm_buf *nidx)
+int lz_meshio_finish(lz_mesh *m, lz_meshio_buf *verts, lz_meshio_buf *tris, lz_meshio_buf *normals, lz_meshio_buf *nidx)
 {
     shrink(verts);
     shrink(tris);
@@ -217,12 +217,12 @@ int lzm_finish(lz_mesh *m, lzm_buf *verts, lzm_buf *tris, lzm_buf *normals, lzm_
     size_t nt = tris->n / 3;
     uint8_t *flat = malloc(nt ? nt : 1);
     if (!flat) {
-        lzm_buf_free(verts);
-        lzm_buf_free(tris);
+        lz_meshio_buf_free(verts);
+        lz_meshio_buf_free(tris);
         if (normals)
-            lzm_buf_free(normals);
+            lz_meshio_buf_free(normals);
         if (nidx)
-            lzm_buf_free(nidx);
+            lz_meshio_buf_free(nidx);
         return 0;
     }
     m->nverts = (uint32_t)(verts->n / 3);
@@ -260,9 +260,9 @@ int lzm_finish(lz_mesh *m, lzm_buf *verts, lzm_buf *tris, lzm_buf *normals, lzm_
         }
     }
     if (normals)
-        lzm_buf_free(normals);
+        lz_meshio_buf_free(normals);
     if (nidx)
-        lzm_buf_free(nidx);
+        lz_meshio_buf_free(nidx);
     for (size_t t = 0; t < nt; t++) {
         int f = 1;
         if (m->ntris_idx) {

@@ -15,27 +15,27 @@
  * correctly rounded double, as strtod gives; callers that store float round
  * that double, as POV-Ray does.
  */
-const char *lzm_parse_double(const char *p, const char *end, double *out);
+const char *lz_meshio_parse_double(const char *p, const char *end, double *out);
 /* An optionally signed decimal integer; NULL if none or it does not fit in int64. */
-const char *lzm_parse_int(const char *p, const char *end, int64_t *out);
+const char *lz_meshio_parse_int(const char *p, const char *end, int64_t *out);
 
 /* A growable array of uint32 or float; fails (returns 0) past max elements or on out of memory. */
-typedef struct lzm_buf {
+typedef struct lz_meshio_buf {
     void *p;
     size_t n, cap, elem;
-} lzm_buf;
+} lz_meshio_buf;
 
-int lzm_reserve(lzm_buf *b, size_t n);
-static inline int lzm_push_u32(lzm_buf *b, uint32_t v)
+int lz_meshio_reserve(lz_meshio_buf *b, size_t n);
+static inline int lz_meshio_push_u32(lz_meshio_buf *b, uint32_t v)
 {
-    if (b->n == b->cap && !lzm_reserve(b, b->n + 1))
+    if (b->n == b->cap && !lz_meshio_reserve(b, b->n + 1))
         return 0;
     ((uint32_t *)b->p)[b->n++] = v;
     return 1;
 }
-static inline int lzm_push_f32(lzm_buf *b, float v)
+static inline int lz_meshio_push_f32(lz_meshio_buf *b, float v)
 {
-    if (b->n == b->cap && !lzm_reserve(b, b->n + 1))
+    if (b->n == b->cap && !lz_meshio_reserve(b, b->n + 1))
         return 0;
     ((float *)b->p)[b->n++] = v;
     return 1;
@@ -46,7 +46,7 @@ static inline int lzm_push_f32(lzm_buf *b, float v)
  * NULL, normals plus per-corner normal indices (nidx, or tris when NULL)
  * into m, computing flat[].  Takes the buffers' memory in all cases.
  */
-int lzm_finish(lz_mesh *m, lzm_buf *verts, lzm_buf *tris, lzm_buf *normals, lzm_buf *nidx);
-void lzm_buf_free(lzm_buf *b);
+int lz_meshio_finish(lz_mesh *m, lz_meshio_buf *verts, lz_meshio_buf *tris, lz_meshio_buf *normals, lz_meshio_buf *nidx);
+void lz_meshio_buf_free(lz_meshio_buf *b);
 
 #endif

@@ -25,7 +25,7 @@ typedef struct obj {
     const char *line_start;
     int line;
     lz_diag_list *diag;
-    lzm_buf verts, normals, tris, nidx, tri_line;
+    lz_meshio_buf verts, normals, tris, nidx, tri_line;
     size_t nvt;
     int corners_without_normal, corners_with_normal;
     int warned_unknown;
@@ -82,16 +82,16 @@ static void skip_line(obj *O)
 }
 
 /* Reads n numbers (more on the line are ignored) into buf as floats. */
-static int read_floats(obj *O, lzm_buf *buf, int n, const char *what)
+static int read_floats(obj *O, lz_meshio_buf *buf, int n, const char *what)
 {
-    if (!lzm_reserve(buf, buf->n + 3))
+    if (!lz_meshio_reserve(buf, buf->n + 3))
         return err(O, "out of memory%s", NULL);
     for (int k = 0; k < n; k++) {
         skip_blanks(O);
         if (at_eol(O))
             return err(O, "%s needs 3 coordinates", what);
         double v;
-        const char *q = lzm_parse_double(O->p, O->end, &v);
+        const char *q = lz_meshio_parse_double(O->p, O->end, &v);
         if (!q || (q < O->end && !is_blank(*q) && *q != '\n' && *q != '#'))
             return err(O, "bad number in %s", what);
         float f = (float)v;
@@ -139,7 +139,7 @@ static int read_face(obj *O)
             break;
         int64_t iv, it, in = 0;
         int has_n = 0;
-        const char *q = lzm_parse_int(O->p, O->end, &iv);
+        const char *q = lz_meshio_parse_int(O->p, O->end, &iv);
         if (!q) {
             ok = err(O, "bad face corner%s", NULL);
             break;
@@ -148,7 +148,7 @@ static int read_face(obj *O)
         if (O->p < O->end && *O->p == '/') {
             O->p++;
             if (O->p < O->end && *O->p != '/') {
-                q = lzm_parse_int(O->p, O->end, &it);
+                q = lz_meshio_parse_int(O->p, O->end, &it);
                 if (!q) {
                     ok = err(O, "bad texture index in a face corner%s", NULL);
                     break;
@@ -161,7 +161,7 @@ static int read_face(obj *O)
             }
             if (O->p < O->end && *O->p == '/') {
                 O->p++;
-                q = lzm_parse_int(O->p, O->end, &in);
+                q = lz_meshio_parse_int(O->p, O->end, &in);
                 if (!q) {
                     ok = err(O, "bad normal index in a face corner%s", NULL);
                     break;
@@ -211,8 +211,8 @@ static int read_face(obj *O)
         ok = err(O, "a face needs at least 3 vertices%s", NULL);
     if (ok) {
         size_t add = 3 * (n - 2);
-        if (!lzm_reserve(&O->tris, O->tris.n + add) || !lzm_reserve(&O->nidx, O->nidx.n + add) ||
-            !lzm_reserve(&O->tri_line, O->tri_line.n + n - 2)) {
+        if (!lz_meshio_reserve(&O->tris, O->tris.n + add) || !lz_meshio_reserve(&O->nidx, O->nidx.n + add) ||
+            !lz_meshio_reserve(&O->tri_line, O->tri_line.n + n - 2)) {
             ok = err(O, "out of memory%s", NULL);
         } else {
             uint32_t *t = (uint32_t *)O->tris.p + O->tris.n, *tn = (uint32_t *)O->nidx.p + O->nidx.n;
@@ -316,16 +316,16 @@ int lz_mesh_load_obj_mem(const char *name, const char *buf, size_t len, lz_mesh 
             lz_diag_add(diag, LUZ_SEVERITY_WARNING, name, 0, 0,
                         "some face corners have no normal: the normals are ignored");
         if (ok) {
-            ok = lzm_finish(m, &O.verts, &O.tris, use_n ? &O.normals : NULL, use_n ? &O.nidx : NULL);
+            ok = lz_meshio_finish(m, &O.verts, &O.tris, use_n ? &O.normals : NULL, use_n ? &O.nidx : NULL);
             if (!ok)
                 lz_diag_add(diag, LUZ_SEVERITY_ERROR, name, 0, 0, "out of memory");
         }
     }
-    lzm_buf_free(&O.verts);
-    lzm_buf_free(&O.normals);
-    lzm_buf_free(&O.tris);
-    lzm_buf_free(&O.nidx);
-    lzm_buf_free(&O.tri_line);
+    lz_meshio_buf_free(&O.verts);
+    lz_meshio_buf_free(&O.normals);
+    lz_meshio_buf_free(&O.tris);
+    lz_meshio_buf_free(&O.nidx);
+    lz_meshio_buf_free(&O.tri_line);
     if (!ok) {
         m->verts = m->normals = NULL;
         m->tris = m->ntris_idx = NULL;

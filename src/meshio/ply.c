@@ -55,7 +55,7 @@ typedef struct ply {
     int line;
     size_t line_start;
     /* results */
-    lzm_buf verts, tris, normals;
+    lz_meshio_buf verts, tris, normals;
     int has_normals;
     uint64_t nverts_known; /* vertex count, once the vertex element has been read */
     int verts_read;
@@ -146,7 +146,7 @@ static int parse_header(ply *P)
             memset(e, 0, sizeof *e);
             snprintf(e->name, sizeof e->name, "%s", w[1]);
             int64_t c;
-            const char *q = lzm_parse_int(w[2], w[2] + strlen(w[2]), &c);
+            const char *q = lz_meshio_parse_int(w[2], w[2] + strlen(w[2]), &c);
             if (!q || *q || c < 0)
                 return header_error(P, line, "bad element count", w[2]);
             e->count = (uint64_t)c;
@@ -346,10 +346,10 @@ static inline int read_value(ply *P, ptype t, double *v, int *bad_token)
     const char *s = (const char *)P->buf + P->pos, *end = (const char *)P->buf + P->len;
     const char *q;
     if (t == T_F32 || t == T_F64) {
-        q = lzm_parse_double(s, end, v);
+        q = lz_meshio_parse_double(s, end, v);
     } else {
         int64_t iv;
-        q = lzm_parse_int(s, end, &iv);
+        q = lz_meshio_parse_int(s, end, &iv);
         *v = (double)iv;
     }
     if (!q || (q < end && *q != ' ' && *q != '\t' && *q != '\r' && *q != '\n')) {
@@ -366,13 +366,13 @@ static int read_element(ply *P, elem *e)
     float *vout = NULL, *nout = NULL;
     if (e->kind == E_VERTEX) {
         /* Counts were checked against the file size in parse_header. */
-        if (!lzm_reserve(&P->verts, 3 * (size_t)e->count) ||
-            (P->has_normals && !lzm_reserve(&P->normals, 3 * (size_t)e->count)))
+        if (!lz_meshio_reserve(&P->verts, 3 * (size_t)e->count) ||
+            (P->has_normals && !lz_meshio_reserve(&P->normals, 3 * (size_t)e->count)))
             return body_error(P, e, 0, "out of memory", NULL);
         vout = P->verts.p;
         nout = P->normals.p;
     } else if (e->kind == E_FACE) {
-        if (!lzm_reserve(&P->tris, 3 * (size_t)e->count))
+        if (!lz_meshio_reserve(&P->tris, 3 * (size_t)e->count))
             return body_error(P, e, 0, "out of memory", NULL);
     }
     /* Fast path: binary vertices of float x y z and nothing else. */
@@ -512,7 +512,7 @@ static int read_element(ply *P, elem *e)
                 P->short_faces++;
                 continue;
             }
-            if (!lzm_reserve(&P->tris, P->tris.n + 3 * (size_t)(cnt - 2))) {
+            if (!lz_meshio_reserve(&P->tris, P->tris.n + 3 * (size_t)(cnt - 2))) {
                 ok = body_error(P, e, i, "out of memory", NULL);
                 break;
             }
@@ -575,13 +575,13 @@ int lz_mesh_load_ply_mem(const char *name, const char *buf, size_t len, lz_mesh 
         lz_diag_add(diag, LUZ_SEVERITY_WARNING, name, 0, 0,
                     "%llu faces with fewer than 3 vertices skipped", (unsigned long long)P->short_faces);
     if (ok) {
-        ok = lzm_finish(m, &P->verts, &P->tris, P->has_normals ? &P->normals : NULL, NULL);
+        ok = lz_meshio_finish(m, &P->verts, &P->tris, P->has_normals ? &P->normals : NULL, NULL);
         if (!ok)
             lz_diag_add(diag, LUZ_SEVERITY_ERROR, name, 0, 0, "out of memory");
     }
-    lzm_buf_free(&P->verts);
-    lzm_buf_free(&P->tris);
-    lzm_buf_free(&P->normals);
+    lz_meshio_buf_free(&P->verts);
+    lz_meshio_buf_free(&P->tris);
+    lz_meshio_buf_free(&P->normals);
     free(P);
     if (!ok) {
         m->verts = m->normals = NULL;
