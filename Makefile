@@ -1,4 +1,6 @@
 # luz - a C99 ray tracer for POV-Ray's scene language.
+
+.DEFAULT_GOAL := all
 # Non-recursive: each module lists its sources in src/<module>/module.mk.
 # User variables (CC, CFLAGS, CPPFLAGS, LDFLAGS, PREFIX, DESTDIR) stay the user's;
 # project flags are composed in front of them.
@@ -136,10 +138,10 @@ test: all build/test/unit build/test/embed build/test/luz
 unit: build/test/unit
 	@./build/test/unit $(T)
 
-crosscheck: build/luz build/tools/imgdiff
+crosscheck: build/luz build/tools/imgdiff build/tools/mesh2pov
 	@sh tools/crosscheck.sh
 
-references: build/luz build/tools/imgdiff
+references: build/luz build/tools/imgdiff build/tools/mesh2pov
 	@sh tools/crosscheck.sh --references
 
 config:

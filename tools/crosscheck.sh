@@ -103,6 +103,12 @@ run_one() {
     # unclamped), compared with imgdiff --hdr (relative error above 1).
     ext=ppm hdr=
     case ",$popts," in *,+FE,*) ext=exr hdr=--hdr ;; esac
+    if missing=$(xc_missing_mesh "$scene"); then
+        echo "R_status=SKIP" >"$base.res"
+        printf 'SKIP %-24s (needs %s, made from %s by tools/mesh2pov: model absent)\n' "$name" \
+            "$XC_MESHES/$missing" "$XC_MODELS"
+        return 0
+    fi
     if [ $ext = exr ] && [ "$mode" != references ] && ! "$LUZ" --version 2>/dev/null | grep -q 'openexr yes'; then
         echo "R_status=SKIP" >"$base.res"
         printf 'SKIP %-24s (this luz is built without OpenEXR)\n' "$name"
@@ -256,6 +262,7 @@ for n in $names; do
 done
 
 mkdir -p "$OUT"
+xc_make_meshes
 t_start=$(xc_now_ms)
 
 if [ "$mode" = references ]; then

@@ -63,7 +63,7 @@ xc_render_pov() {
     for _try in 1 2 3; do
         # shellcheck disable=SC2086
         "$POVRAY" +I"$_sc" +O"$_out" +W"$_w" +H"$_h" -A -D -GA +FP16 File_Gamma=1.0 +WT1 \
-            +L"$_dir" $_extra </dev/null >"$_log" 2>&1
+            +L"$_dir" +L"$XC_MESHES" $_extra </dev/null >"$_log" 2>&1
         _st=$?
         [ $_st -eq 0 ] && break
         grep -q 'Timed out waiting for worker thread' "$_log" || break
@@ -78,7 +78,7 @@ xc_render_pov() {
         # -GA also silences the parser's message; run again with the streams on to get it.
         # shellcheck disable=SC2086
         "$POVRAY" +I"$_sc" +O"$_out.err.ppm" +W"$_w" +H"$_h" -A -D +GA +FP16 File_Gamma=1.0 +WT1 \
-            +L"$_dir" $_extra </dev/null >>"$_log" 2>&1
+            +L"$_dir" +L"$XC_MESHES" $_extra </dev/null >>"$_log" 2>&1
         rm -f "$_out.err.ppm"
     fi
     return $_st
@@ -86,6 +86,27 @@ xc_render_pov() {
 
 # xc_render_luz SCENE OUT W H LOG [OPTS]: luz's equivalent command line (16-bit linear PPM).
 # Sets XC_MS; returns luz's exit status (127 if the binary is missing).
+# Meshes too big to commit, written from ../shared/models by tools/mesh2pov when the
+# cross-check starts (xc_make_meshes); a scene that needs one says so in a comment line
+# "// needs build/meshes/NAME.inc" and is skipped where the model is absent.
+XC_MESHES=${XC_MESHES:-build/meshes}
+XC_MODELS=${XC_MODELS:-../shared/models}
+xc_make_meshes() {
+    mkdir -p "$XC_MESHES"
+    [ -x build/tools/mesh2pov ] || return 0
+    if [ -f "$XC_MODELS/bun_zipper.ply" ] && [ ! -s "$XC_MESHES/bunny.inc" ]; then
+        build/tools/mesh2pov -n Bunny -o "$XC_MESHES/bunny.inc" "$XC_MODELS/bun_zipper.ply" \
+            >/dev/null 2>&1 || rm -f "$XC_MESHES/bunny.inc"
+    fi
+}
+# xc_missing_mesh SCENE: prints the first generated include SCENE needs that is missing.
+xc_missing_mesh() {
+    for _m in $(sed -n 's|^// needs build/meshes/\([A-Za-z0-9_.-]*\).*|\1|p' "$1"); do
+        [ -s "$XC_MESHES/$_m" ] || { echo "$_m"; return 0; }
+    done
+    return 1
+}
+
 xc_render_luz() {
     _sc=$1 _out=$2 _w=$3 _h=$4 _log=$5 _opts=${6:--}
     # The manifest's anti-aliasing options (+A[T], -A, +R N, +J/-J) mean the same to luz,
@@ -105,6 +126,7 @@ xc_render_luz() {
     _t0=$(xc_now_ms)
     # shellcheck disable=SC2086
     "$LUZ" "$_sc" -o "$_out" -W "$_w" -H "$_h" --bits 16 --linear -q -t "$LUZ_THREADS" $_extra \
+        -I "$XC_MESHES" \
         </dev/null >"$_log" 2>&1
     _st=$?
     _t1=$(xc_now_ms)

@@ -145,7 +145,15 @@ int lz_mesh_object_intersect(const lz_object *o, const lz_ray *r, double tmin, d
     double len = mesh_ray(o, r, &l);
     if (!(len > 0.0) || !m)
         return 0;
-    /* The caller's world limits as mesh depths, joined with POV's own [1e-6, 1e7]. */
+    /*
+     * The caller's world limits as mesh depths, joined with POV's own [1e-6, 1e7].
+     * POV-Ray itself reports the hits its mesh tree finds before its priority
+     * queue passes the best depth so far, so a nearest hit below the caller's
+     * tmin (a shadow ray re-hitting a crease at 1e-6 < t < 1e-3) sometimes
+     * hides the farther triangles and sometimes not, by its tree's order.  luz
+     * reports the nearest hit beyond tmin, the order-independent choice; the
+     * cross-check's mesh_bunny scene measures what that leaves.
+     */
     double lo = tmin * len, hi = tmax * len;
     if (lo < LZ_DEPTH_TOL)
         lo = LZ_DEPTH_TOL;
