@@ -18,8 +18,11 @@
 #include <string.h>
 
 #define PZ_MAX_INCLUDE_DEPTH 32
+/* A guard against endless loops; a scene placing more objects in one loop would not fit in memory. */
+#define PZ_MAX_LOOP 20000000
 
 static void directive(pz *P, pz_tok d);
+static void run_directive(pz *P, pz_tok d);
 
 /* ---- frames ---- */
 
@@ -91,12 +94,12 @@ static void fetch(pz *P, pz_tok *t)
             }
         }
         /*
-         * A macro name starts a call, except while a directive's own condition
-         * is read (hold_frame): peeking past "#if (A)" must not call a macro
-         * that begins the branch.  The name then comes back from the
+         * A macro name starts a call, except while a directive peeks past its
+         * own end (hold_macro_frame): "#version 3.7 M()" must not call M
+         * before the version is set.  The name then comes back from the
          * pushback and is called when the grammar really reads it.
          */
-        if (t->type == TK_IDENT && !P->no_expand && P->hold_frame != P->nframes) {
+        if (t->type == TK_IDENT && !P->no_expand && P->hold_macro_frame != P->nframes) {
             pz_sym *s = pz_lookup(P, t->s, t->len);
             if (s && s->val.type == PV_MACRO) {
                 pz_tok name = *t;
@@ -297,16 +300,30 @@ static void resume(pz *P, const pz_cond *c)
 /* A float parsed with this frame's directives held back (see fetch). */
 static double held_float(pz *P)
 {
-    int save = P->hold_frame;
-    P->hold_frame = P->nframes;
+    int save = P->hold_frame, save_m = P->hold_macro_frame;
+    P->hold_frame = P->hold_macro_frame = P->nframes;
     double v = pz_float(P);
     P->hold_frame = save;
+    P->hold_macro_frame = save_m;
+    return v;
+}
+
+/*
+ * "( float )": the conditions of #if #elseif #while #switch, in parentheses
+ * as POV-Ray requires.  Nothing after the ')' is read, so no directive or
+ * macro of the branch runs early, and macros inside the condition work.
+ */
+static double paren_float(pz *P, const char *what)
+{
+    pz_expect(P, '(', what);
+    double v = pz_float(P);
+    pz_expect(P, ')', "to end the condition");
     return v;
 }
 
 static int cond_true(pz *P)
 {
-    double v = held_float(P);
+    double v = paren_float(P, "before the condition");
     return fabs(v) > 1e-10; /* POV-Ray: a float is true when it is not (nearly) zero */
 }
 
@@ -388,7 +405,7 @@ static void switch_find(pz *P, const pz_tok *d, pz_cond *c)
 
 static void dir_switch(pz *P, const pz_tok *d)
 {
-    double v = held_float(P);
+    double v = paren_float(P, "after #switch");
     pz_cond *c = push_cond(P, CK_SWITCH, d);
     c->value = v;
     switch_find(P, d, c);
@@ -615,6 +632,8 @@ static void dir_end(pz *P, const pz_tok *d)
         P->nconds--;
         return;
     case CK_WHILE: {
+        if (++c->iterations > PZ_MAX_LOOP)
+            pz_fatal_at(P, d, "#while ran more than %d times (an endless loop?)", PZ_MAX_LOOP);
         pz_cond save = *c;
         resume(P, c);
         if (!cond_true(P)) {
@@ -628,6 +647,8 @@ static void dir_end(pz *P, const pz_tok *d)
         return;
     }
     case CK_FOR: {
+        if (++c->iterations > PZ_MAX_LOOP)
+            pz_fatal_at(P, d, "#for ran more than %d times (an endless loop?)", PZ_MAX_LOOP);
         pz_sym *s = pz_lookup(P, c->var, c->varlen);
         if (!s || s->val.type != PV_NUM)
             pz_fatal_at(P, d, "the #for identifier '%.*s' is no longer a float", c->varlen, c->var);
@@ -715,13 +736,13 @@ static void dir_declare(pz *P, const pz_tok *d, int local)
                  (pz_is_object_kw(first->kw) || first->kw == KW_texture || first->kw == KW_pigment ||
                   first->kw == KW_finish || first->kw == KW_interior || first->kw == KW_camera ||
                   first->kw == KW_transform || first->kw == KW_array || first->kw == KW_material);
-    int save = P->hold_frame;
-    if (!braced)
-        P->hold_frame = frame;
+    int save = P->hold_frame, save_m = P->hold_macro_frame;
+    P->hold_frame = braced ? 0 : frame;
     pz_value v = pz_rvalue(P);
-    P->hold_frame = frame;
+    P->hold_frame = P->hold_macro_frame = frame;
     pz_accept(P, ';');
     P->hold_frame = save;
+    P->hold_macro_frame = save_m;
     if (!slot && !local) {
         pz_sym *s = pz_lookup(P, name.s, name.len);
         if (s && s->ref) { /* a by-reference macro parameter (see macro_arg) */
@@ -868,7 +889,20 @@ static void dir_message(pz *P, const pz_tok *d)
         pz_fatal_at(P, d, "#error: %s", msg);
 }
 
+/*
+ * A directive's own syntax (its name, condition, parameter list ...) is read
+ * with this frame's directives held back, so "#macro M #end" is an error
+ * rather than an #end executed in the middle of the #macro.
+ */
 static void directive(pz *P, pz_tok d)
+{
+    int save = P->hold_frame;
+    P->hold_frame = P->nframes;
+    run_directive(P, d);
+    P->hold_frame = save;
+}
+
+static void run_directive(pz *P, pz_tok d)
 {
     switch (d.kw) {
     case KW_include: dir_include(P, &d); break;

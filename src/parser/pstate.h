@@ -175,6 +175,7 @@ typedef struct pz_cond {
     double value; int matched, taking;
     /* #for */
     const char *var; int varlen; double end, step;
+    long iterations; /* loops: passes so far */
 } pz_cond;
 
 #define PZ_MAX_FRAMES 64
@@ -214,6 +215,7 @@ typedef struct pz {
     int nback;
     int no_expand;     /* next identifier must not be expanded as a macro */
     int hold_frame;    /* directives of this frame come back as tokens (see fetch) */
+    int hold_macro_frame; /* macro names of this frame are not called yet (see fetch) */
     int depth;         /* grammar recursion depth, against stack overflow */
 
     double version;

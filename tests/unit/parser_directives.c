@@ -106,11 +106,15 @@ TEST(parser_macros)
                  "#macro Set(Out) #declare Out = 5; #end\n"
                  "#declare C = 1; Inc(C) Inc(C)\n"
                  "Set(New)\n"
-                 "sphere { 0, C } sphere { 0, New }\n"); /* by reference: 3 and 5 */
+                 "sphere { 0, C } sphere { 0, New }\n" /* by reference: 3 and 5 */
+                 "#declare Y = 1 + Add(1, 2);\n"
+                 "#if (Add(Y, -4) = 0) #declare Z = Add(Y, 2); #end\n"
+                 "#while (Add(Z, 0) < 8) #declare Z = Z + 1; #end\n"
+                 "sphere { 0, Y } sphere { 0, Z }\n");      /* macros in conditions: 4, 8 */
     PT_OK(&r);
-    double want[] = { 3, 5, 120, 15, 3, 5 };
-    CHECK_EQ(r.s->nobjects, 6);
-    for (int i = 0; i < 6; i++)
+    double want[] = { 3, 5, 120, 15, 3, 5, 4, 8 };
+    CHECK_EQ(r.s->nobjects, 8);
+    for (int i = 0; i < 8; i++)
         CHECK_NEAR(pt_radius(&r, (size_t)i), want[i], 0);
     pt_free(&r);
 }

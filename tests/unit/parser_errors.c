@@ -106,6 +106,7 @@ TEST(parser_error_directives)
 {
     EXPECT_ERROR("sphere { 0, 1 }\n#end\n", "t.pov:2:1: error: #end without #if");
     EXPECT_ERROR("#else\n", "t.pov:1:1: error: #else without #if");
+    EXPECT_ERROR("#if 1 #end\n", "t.pov:1:5: error: expected '(' before the condition, found number 1");
     EXPECT_ERROR("#macro M(A, B) A #end\nsphere { 0, M(1) }", "t.pov:2:13: error: macro 'M' takes 2 parameters, 1 given");
     EXPECT_ERROR("#error \"stop here\"\n", "t.pov:1:1: error: #error: stop here");
     pt_result r;
@@ -115,6 +116,7 @@ TEST(parser_error_directives)
     pt_free(&r);
     EXPECT_ERROR("#fopen F \"x\" read\n", "t.pov:1:1: error: '#fopen' is not supported by luz");
     EXPECT_ERROR("#frobnicate\n", "t.pov:1:1: error: unknown directive '#frobnicate'");
+    EXPECT_ERROR("#while (1)\n #macro Ba#end\n#end\n", "t.pov:2:11: error: expected '(' after the macro name, found '#end'");
     EXPECT_ERROR("#declare sphere = 1;", "t.pov:1:10: error: 'sphere' is a keyword and cannot be declared");
     EXPECT_ERROR("#declare A = array[2];\nsphere { 0, A[2] }", "t.pov:2:15: error: array index 2 out of range 0..1");
 }
