@@ -76,9 +76,11 @@ void pz_call_macro(pz *P, const pz_tok *name, pz_macro *m);
 /*
  * Next token for the grammar: pushed-back tokens first, then the scanner;
  * directives are executed here, identifiers naming a macro start a call.
- * While a directive's own condition is parsed (P->hold_frame), directives of
- * that frame are handed back as tokens instead, as POV-Ray does, so peeking
- * past "#if (A)" does not run the first directive of the branch.
+ * While a directive's own syntax is read (P->hold_frame: the whole directive,
+ * except a braced #declare value), directives of that frame are handed back
+ * as tokens instead, so peeking past "#declare A = 1" does not run the next
+ * directive before A is stored, and "#macro M #end" is an error.  Macro
+ * frames are never held: a macro called inside a directive runs normally.
  */
 static void fetch(pz *P, pz_tok *t)
 {
