@@ -5,6 +5,7 @@
  * Attenuate_Light and TraceAreaLightSubsetShadowRay).
  */
 #include "light/light.h"
+#include "light/chapter.h" /* luz-only chapter hooks (issue 5) */
 
 #include <math.h>
 #include <string.h>
@@ -44,6 +45,8 @@ void lz_light_ray(const lz_light *l, lz_vec3 P, lz_vec3 offset, lz_vec3 *L, doub
     }
     *L = dir;
     *dist = len;
+    if (l->distant) /* luz-only chapter hook (issue 5): light/chapter.c */
+        *dist = lz_chapter_distant_dist();
 }
 
 double lz_light_smoothstep(double lo, double hi, double x)
@@ -91,6 +94,8 @@ double lz_light_attenuation(const lz_light *l, lz_vec3 L, double dist)
         double q = l->c1 + l->c2 * dist + l->c3 * dist * dist;
         a *= q > 1.0 ? 1.0 / q : 1.0;
     }
+    if (l->chapter_spot) /* luz-only chapter hook (issue 5): light/chapter.c */
+        a *= lz_chapter_spot_factor(l, L);
     return a;
 }
 
@@ -221,6 +226,8 @@ static lz_rgb area_sample(void *user, int u, int v)
 lz_rgb lz_light_shadow(lz_shadow_ctx *ctx, const lz_light *l, int light_index, lz_vec3 P,
                        lz_vec3 L, double dist, const lz_ilist *eye, lz_rgb lc)
 {
+    if (l->area && l->area_samples > 0) /* luz-only chapter hook (issue 5): light/chapter.c */
+        return lz_chapter_area_shadow(ctx, l, light_index, P, eye, lc);
     int n1 = l->n1 > 0 ? l->n1 : 1, n2 = l->n2 > 0 ? l->n2 : 1;
     if (!l->area || n1 * n2 <= 1 || n1 * n2 > ctx->grid_cap)
         return lz_shadow_ray(ctx, P, L, dist, eye, lc);

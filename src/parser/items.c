@@ -4,6 +4,7 @@
  * (section 5), background and global_settings (section 7).
  */
 #include "parser/pstate.h"
+#include "parser/chapter.h" /* luz-only chapter hooks (issue 5) */
 
 #include <math.h>
 #include <string.h>
@@ -220,6 +221,8 @@ pz_obj *pz_parse_light(pz *P, const pz_tok *kw)
         lz_xform x;
         if (k.type == TK_KW && light_item(P, &ob->light, &k))
             continue;
+        if (pz_chapter_light_item(P, &ob->light, &k)) /* luz-only chapter hook (parser/chapter.c) */
+            continue;
         if (pz_parse_transform_item(P, &k, &x)) {
             pz_apply_xform(ob, &x);
             continue;
@@ -236,6 +239,7 @@ pz_obj *pz_parse_light(pz *P, const pz_tok *kw)
         pz_unget(P);
         break;
     }
+    pz_chapter_light_done(P, &ob->light, &open); /* luz-only chapter hook */
     pz_close(P, &open, "light_source");
     return ob;
 }

@@ -12,6 +12,7 @@
  * to float as POV-Ray 3.7 stores them (its FINISH fields are float).
  */
 #include "parser/pstate.h"
+#include "parser/chapter.h" /* luz-only chapter hooks (issue 5) */
 
 #include <math.h>
 #include <string.h>
@@ -315,7 +316,7 @@ static int finish_item(pz *P, lz_finish *f, const pz_tok *t, int *albedo)
 void pz_parse_finish_body(pz *P, lz_finish *f)
 {
     const pz_tok *t = pz_peek(P);
-    if (t->type == TK_IDENT) {
+    if (t->type == TK_IDENT && !pz_chapter_finish_word(t)) { /* chapter hook: not a chapter word */
         pz_tok id = *t;
         pz_next(P);
         const pz_value *v = pz_ident_lookup(P, &id);
@@ -326,8 +327,11 @@ void pz_parse_finish_body(pz *P, lz_finish *f)
         *f = *(lz_finish *)v->ptr;
     }
     int albedo[3] = { 0, 0, 0 };
+    pz_tok chapter_at = *pz_peek(P);
     for (;;) {
         pz_tok kw = *pz_peek(P);
+        if (pz_chapter_finish_item(P, f, &kw)) /* luz-only chapter hook (parser/chapter.c) */
+            continue;
         if (kw.type != TK_KW)
             break;
         pz_next(P);
@@ -353,6 +357,7 @@ void pz_parse_finish_body(pz *P, lz_finish *f)
         double k = f->roughness_exp;
         f->specular = lz_f32(f->specular * (k + 2.0) / (4.0 * (2.0 - pow(2.0, -k / 2.0))));
     }
+    pz_chapter_finish_done(P, f, &chapter_at); /* luz-only chapter hook */
 }
 
 void pz_finish_block(pz *P, lz_finish *f)

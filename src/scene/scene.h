@@ -83,6 +83,14 @@ typedef struct lz_finish {
     /* luz-only extensions (chapter models); LZ_SPECULAR_POV is POV-Ray's own. */
     lz_specular_model specular_model;
     double ks, kn;          /* chapter k_s and exponent n for the non-POV models */
+    /* luz-only chapter extensions, continued (issue 5; src/shade/chapter.h).  All zero
+     * (off) by default, so POV-Ray's path never sees them. */
+    int ks_rule;            /* derive k_s = 1 - k_d (the chapter's k_d + k_s = 1) */
+    int ks_fresnel;         /* k_s = Fresnel reflectance at the light's incidence angle */
+    double ks_fresnel_ior;  /* ior for ks_fresnel; 0: the object's interior ior */
+    int fresnel_split;      /* ray tree children weighted by exact F_r and F_t = 1 - F_r */
+    int conductor;          /* Fresnel from the complex index (cond_n + i cond_k) per channel */
+    lz_rgb cond_n, cond_k;
 } lz_finish;
 
 typedef struct lz_texture {
@@ -125,6 +133,9 @@ typedef struct lz_mesh {
     uint8_t *flat;       /* per triangle: 1 if its three normals are equal (or none) */
     struct lz_mesh_accel *accel; /* built at commit by bvh/, owned by the mesh */
     int refcount;
+    /* luz-only chapter tonalization (issue 5; src/geom/chapter.h): 0 POV-Ray's own. */
+    int tonal;           /* LZ_TONAL_* */
+    double crease_deg;   /* computed vertex normals average only across flatter edges */
 } lz_mesh;
 
 typedef struct lz_object {
@@ -191,6 +202,13 @@ typedef struct lz_light {
     double c1, c2, c3;
     lz_rgb ambient;    /* per-light ambient intensity I_a,i (default 0) */
     lz_srcpos pos_src;
+    /* luz-only chapter extensions, continued (issue 5; src/light/chapter.h). */
+    int chapter_spot;        /* I cos^c(theta) inside the cut-off gamma, 0 outside */
+    double spot_exponent;    /* c */
+    double spot_cutoff_deg;  /* gamma, the cone's half-angle in degrees (OpenGL's cut-off) */
+    int distant;             /* constant-luminance distant light along pos - point_at */
+    int area_samples;        /* > 0: stratified-jittered area sampling with this many rays */
+    uint32_t area_seed;      /* seed of that sampling (default 0) */
 } lz_light;
 
 /* ---- camera (section 1) ---- */

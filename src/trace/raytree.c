@@ -18,6 +18,7 @@
 #include "geom/geom.h"
 #include "scene/accel.h"
 #include "shade/shade.h"
+#include "shade/chapter.h" /* luz-only chapter hooks (issue 5) */
 #include "trace/explain.h"
 
 int lz_tracer_init(lz_tracer *t, const lz_scene *s)
@@ -182,6 +183,12 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
     double att = lz_colour_opacity(&pc);
 
     lz_rgb res = lz_shade_ambient(f, C, att, s->globals.ambient_light);
+    {
+        /* luz-only chapter hook (issue 5): per-light ambient I_a,i (shade/chapter.c). */
+        lz_rgb la = lz_chapter_light_ambient(s, f, C, att);
+        if (!rgb_is_zero(la))
+            res = rgb_add(res, la);
+    }
     if (ex) {
         lz_ex_node *e = &ex->nodes[node];
         e->hit = 1;
@@ -200,6 +207,9 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
     lz_rgb refl;
     lz_shade_reflectivity(f, cosi, f->refl_fresnel ? relative_ior(il, o->interior) : 1.0, C,
                           &refl, &rw);
+    double ft = 1.0; /* luz-only chapter hook (issue 5): exact Fresnel split of the children */
+    if (f->fresnel_split)
+        lz_chapter_fresnel_split(f, cosi, il, o->interior, weight, &refl, &rw, &ft);
 
     /* Lights (section 2.1). */
     int lit = f->diffuse != 0.0 || f->diffuse_back != 0.0 || f->specular != 0.0 ||
@@ -241,7 +251,11 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
         }
         if (fabs(lc.r) > LZ_EPSILON || fabs(lc.g) > LZ_EPSILON || fabs(lc.b) > LZ_EPSILON) {
             lz_rgb d, hl;
-            lz_shade_light(f, C, att, r->d, N, L, lc, l->shadowless, back, &d, &hl);
+            if (lz_chapter_local(f)) /* luz-only chapter hook (issue 5): shade/chapter.c */
+                lz_chapter_shade_light(f, C, att, r->d, N, L, dist, o->interior->ior, lc,
+                                       l->shadowless, back, &d, &hl);
+            else
+                lz_shade_light(f, C, att, r->d, N, L, lc, l->shadowless, back, &d, &hl);
             res = rgb_add(res, rgb_add(d, hl));
             if (el) {
                 el = &ex->lights[ex->nl - 1];
@@ -258,6 +272,8 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
     lz_rgb fil = lz_colour_transm(&pc);
     if (f->conserve_energy)
         fil = rgb_mul(fil, lz_shade_conserve(refl));
+    if (f->fresnel_split) /* luz-only chapter hook: F_t = 1 - F_r */
+        fil = rgb_scale(fil, ft);
     double trans = fabs(rgb_grey(fil));
     if (trans > 1.0)
         trans = 1.0;

@@ -1,0 +1,52 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * chapter.h - the luz-only scene syntax of the illumination chapter
+ * (issue 5), meant to be written inside `#ifdef (luz) ... #end` so that
+ * POV-Ray skips it.  The words are plain identifiers to the scanner (not
+ * POV-Ray keywords); the finish, light_source and mesh parsers offer them
+ * to these functions through one-line hooks.
+ *
+ * finish { ...
+ *   specular_model pov | phong | blinn | romney   highlight term f_s (default pov)
+ *   ks K                 chapter k_s (default 0)
+ *   kn N                 exponent n of phong / blinn
+ *   blinn_half_angle B   n = -ln 2 / ln(cos B), B in degrees (0 < B < 90); selects blinn
+ *                        when no model was chosen
+ *   ks_rule              derive k_s = 1 - k_d (the chapter's k_d + k_s = 1)
+ *   ks_fresnel [IOR]     k_s = Fresnel reflectance at the light's incidence angle (IOR, or
+ *                        the object's interior ior); selects blinn when no model was chosen
+ *   fresnel_split [on|off]  reflected / transmitted children weighted by exact F_r, 1 - F_r
+ *   conductor <n_r,n_g,n_b>, <k_r,k_g,k_b>  complex index per channel for the Fresnel terms
+ * }
+ * light_source { ...
+ *   ambient COLOUR                      per-light ambient I_a,i (default 0)
+ *   attenuation none | inverse_square | quadratic C1, C2, C3
+ *   spot_exponent C  spot_cutoff GAMMA  the chapter spot I cos^C(theta), theta <= GAMMA (deg)
+ *   distant                             constant-luminance distant light along location - point_at
+ *   area_samples N  area_seed S         stratified-jittered area_light sampling
+ * }
+ * mesh / mesh2 { ...
+ *   tonalization flat | gouraud | phong   crease_angle DEG
+ * }
+ * A finish using a chapter model warns (with the position) when k_a, k_d or
+ * k_s lies outside [0, 1].
+ */
+#ifndef LZ_PARSER_CHAPTER_H
+#define LZ_PARSER_CHAPTER_H
+
+#include "parser/pstate.h"
+
+/* 1 if t is one of the chapter's finish words (so not a declared finish's name). */
+int pz_chapter_finish_word(const pz_tok *t);
+/* t: the peeked token in a finish body; takes it and its values and returns 1 if it is a chapter word. */
+int pz_chapter_finish_item(pz *P, lz_finish *f, const pz_tok *t);
+/* After a finish body: derived values and the [0,1] warnings, reported at `at`. */
+void pz_chapter_finish_done(pz *P, lz_finish *f, const pz_tok *at);
+/* t: the token just taken in a light_source; returns 1 if it was a chapter word (values taken). */
+int pz_chapter_light_item(pz *P, lz_light *l, const pz_tok *t);
+/* After a light_source body: consistency of the chapter settings. */
+void pz_chapter_light_done(pz *P, lz_light *l, const pz_tok *at);
+/* t: the token just taken in a mesh body; returns 1 if it was a chapter word. */
+int pz_chapter_mesh_item(pz *P, lz_mesh *m, const pz_tok *t);
+
+#endif

@@ -1,0 +1,502 @@
+/* SPDX-License-Identifier: MIT */
+/*
+ * test_chapter.c - the illumination chapter's luz-only models (issue 5)
+ * against values computed by hand (independently of the code: closed forms,
+ * or the textbook a/b form of the conductor Fresnel equations), and the
+ * luz-only syntax that selects them.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "harness/test.h"
+#include "light/chapter.h"
+#include "light/light.h"
+#include "parser_util.h"
+#include "scene/scene.h"
+#include "shade/chapter.h"
+#include "shade/shade.h"
+#include "trace/explain.h"
+#include "trace/raytree.h"
+
+#define S2 0.70710678118654752440 /* 1/sqrt 2 */
+#define DEG (3.14159265358979323846 / 180.0)
+
+/* ---- specular terms ---- */
+
+TEST(chapter_fs_phong)
+{
+    lz_vec3 N = v3(0, 0, 1), L = v3(S2, 0, S2);
+    /* R = 2N(N.L) - L = (-s, 0, s); V on the normal: R.V = s, squared 0.5 */
+    CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_PHONG, 2, v3(0, 0, 1), N, L, 1), 0.5, 1e-15);
+    /* V along R: the peak, 1 for any n */
+    CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_PHONG, 50, v3(-S2, 0, S2), N, L, 1), 1.0, 1e-13);
+    /* V on L's side beyond 90 degrees from R: R.V = 0, no highlight */
+    CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_PHONG, 2, v3(S2, 0, S2), N, L, 1), 0.0, 0);
+}
+
+TEST(chapter_fs_blinn)
+{
+    lz_vec3 N = v3(0, 0, 1), L = v3(S2, 0, S2), V = v3(0, 0, 1);
+    /* H bisects 0 and 45 degrees: N.H = cos 22.5, n = 4: ((1 + cos 45)/2)^2 = 0.72855339 */
+    CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_BLINN, 4, V, N, L, 1), 0.7285533905932737, 1e-14);
+    /* mirror configuration: H = N */
+    CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_BLINN, 30, v3(-S2, 0, S2), N, L, 1), 1.0, 1e-13);
+}
+
+TEST(chapter_blinn_half_angle)
+{
+    CHECK_NEAR(lz_chapter_blinn_exponent(60), 1.0, 1e-12);  /* -ln2 / ln 0.5 */
+    CHECK_NEAR(lz_chapter_blinn_exponent(45), 2.0, 1e-12);  /* -ln2 / ln(2^-1/2) */
+    CHECK_NEAR(lz_chapter_blinn_exponent(10), 45.277602154026354, 1e-9);
+    /* the highlight falls to one half when N.H = cos beta */
+    double n = lz_chapter_blinn_exponent(25);
+    CHECK_NEAR(pow(cos(25 * DEG), n), 0.5, 1e-14);
+    CHECK_NEAR(lz_chapter_blinn_exponent(0), 0.0, 0);
+}
+
+TEST(chapter_fs_romney)
+{
+    lz_vec3 N = v3(0, 0, 1);
+    /* (N.L)^2 / d^4: on the normal at d = 2: 1/16 */
+    CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_ROMNEY, 0, v3(0, 0, 1), N, N, 2), 0.0625, 1e-15);
+    /* 60 degrees, d = 1: 0.25; d = 0.5: 0.25 * 16 = 4 (scene units, no clamp) */
+    lz_vec3 L = v3(sin(60 * DEG), 0, 0.5);
+    CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_ROMNEY, 0, N, N, L, 1), 0.25, 1e-15);
+    CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_ROMNEY, 0, N, N, L, 0.5), 4.0, 1e-14);
+    CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_ROMNEY, 0, N, N, v3(1, 0, 0), 1), 0.0, 0);
+}
+
+TEST(chapter_pov_finish_untouched)
+{
+    lz_finish f;
+    lz_finish_default(&f);
+    CHECK_EQ(lz_chapter_local(&f), 0);
+    CHECK_EQ(f.fresnel_split, 0);
+    CHECK_EQ(f.ks_rule, 0);
+    lz_light l;
+    lz_light_default(&l);
+    CHECK_NEAR(lz_chapter_spot_factor(&l, v3(0, 0, -1)), 1.0, 0);
+}
+
+TEST(chapter_shade_light_blinn)
+{
+    lz_finish f;
+    lz_finish_default(&f);
+    f.diffuse = 0.5;
+    f.specular_model = LZ_SPECULAR_BLINN;
+    f.ks = 0.25;
+    f.kn = 4;
+    lz_rgb d, h;
+    /* eye on the normal (D = -z), light at 45 degrees: diffuse k_d cos45, highlight
+     * k_s cos^4(22.5) */
+    lz_chapter_shade_light(&f, rgb(1, 0.5, 0), 1, v3(0, 0, -1), v3(0, 0, 1), v3(S2, 0, S2), 3,
+                           1, rgb(2, 2, 2), 0, 0, &d, &h);
+    CHECK_NEAR(d.r, 2 * 0.5 * S2, 1e-15);
+    CHECK_NEAR(d.g, 0.5 * S2, 1e-15);
+    CHECK_NEAR(d.b, 0, 0);
+    CHECK_NEAR(h.r, 2 * 0.25 * 0.7285533905932737, 1e-14);
+    CHECK_NEAR(h.b, h.r, 0); /* untinted */
+    /* a shadowless (fill) light gives no highlight */
+    lz_chapter_shade_light(&f, rgb(1, 1, 1), 1, v3(0, 0, -1), v3(0, 0, 1), v3(S2, 0, S2), 3, 1,
+                           rgb(1, 1, 1), 1, 0, &d, &h);
+    CHECK_NEAR(h.r, 0, 0);
+}
+
+TEST(chapter_shade_light_romney_distance)
+{
+    lz_finish f;
+    lz_finish_default(&f);
+    f.diffuse = 0;
+    f.specular_model = LZ_SPECULAR_ROMNEY;
+    f.ks = 0.5;
+    lz_rgb d, h;
+    lz_chapter_shade_light(&f, rgb(1, 1, 1), 1, v3(0, 0, -1), v3(0, 0, 1), v3(0, 0, 1), 2, 1,
+                           rgb(1, 1, 1), 0, 0, &d, &h);
+    CHECK_NEAR(h.g, 0.5 / 16.0, 1e-15);
+}
+
+TEST(chapter_ks_fresnel)
+{
+    lz_finish f;
+    lz_finish_default(&f);
+    f.diffuse = 0;
+    f.specular_model = LZ_SPECULAR_BLINN;
+    f.kn = 1;
+    f.ks_fresnel = 1;
+    lz_chapter_finish_resolve(&f);
+    lz_rgb d, h;
+    /* normal incidence on ior 1.5: ((1.5-1)/(1.5+1))^2 = 0.04; V = L = N so f_s = 1 */
+    lz_chapter_shade_light(&f, rgb(1, 1, 1), 1, v3(0, 0, -1), v3(0, 0, 1), v3(0, 0, 1), 1, 1.5,
+                           rgb(1, 1, 1), 0, 0, &d, &h);
+    CHECK_NEAR(h.r, 0.04, 1e-15);
+    /* the finish's own ior wins over the object's: 2.4 -> (1.4/3.4)^2 */
+    f.ks_fresnel_ior = 2.4;
+    lz_chapter_shade_light(&f, rgb(1, 1, 1), 1, v3(0, 0, -1), v3(0, 0, 1), v3(0, 0, 1), 1, 1.5,
+                           rgb(1, 1, 1), 0, 0, &d, &h);
+    CHECK_NEAR(h.r, (1.4 / 3.4) * (1.4 / 3.4), 1e-15);
+}
+
+TEST(chapter_ks_rule)
+{
+    lz_finish f;
+    lz_finish_default(&f);
+    f.diffuse = 0.7;
+    f.ks_rule = 1;
+    lz_chapter_finish_resolve(&f);
+    CHECK_NEAR(f.ks, 0.3, 1e-15);
+}
+
+TEST(chapter_light_ambient_sum)
+{
+    lz_scene *s = lz_scene_new();
+    lz_light l;
+    lz_light_default(&l);
+    l.ambient = rgb(0.2, 0.2, 0.2);
+    lz_scene_add_light(s, &l);
+    l.ambient = rgb(0.3, 0.1, 0);
+    lz_scene_add_light(s, &l);
+    lz_finish f;
+    lz_finish_default(&f);
+    f.ambient = rgb(0.5, 0.5, 0.5);
+    /* k_a * (I_a,1 + I_a,2) * C * att: 0.5 * 0.5 * 1 * 0.8 = 0.2 in red */
+    lz_rgb a = lz_chapter_light_ambient(s, &f, rgb(1, 1, 1), 0.8);
+    CHECK_NEAR(a.r, 0.2, 1e-15);
+    CHECK_NEAR(a.g, 0.5 * 0.3 * 0.8, 1e-15);
+    CHECK_NEAR(a.b, 0.5 * 0.2 * 0.8, 1e-15);
+    lz_scene_free(s);
+}
+
+/* ---- Fresnel ---- */
+
+TEST(chapter_fresnel_dielectric_values)
+{
+    double rs, rp;
+    CHECK_NEAR(lz_fresnel_dielectric(1, 1, 1.5, &rs, &rp), 0.04, 1e-15);
+    CHECK_NEAR(rs, 0.04, 1e-15);
+    CHECK_NEAR(rp, 0.04, 1e-15);
+    /* 45 degrees air -> glass: Rs 0.0920133630, Rp 0.0084664590 */
+    CHECK_NEAR(lz_fresnel_dielectric(S2, 1, 1.5, &rs, &rp), 0.05023991101223594, 1e-14);
+    CHECK_NEAR(rs, 0.0920133630455244, 1e-14);
+    CHECK_NEAR(rp, 0.008466458978947477, 1e-14);
+    /* Brewster's angle, tan theta = 1.5: Rp vanishes */
+    lz_fresnel_dielectric(cos(atan(1.5)), 1, 1.5, &rs, &rp);
+    CHECK_NEAR(rp, 0, 1e-15);
+    /* water at 60 degrees */
+    CHECK_NEAR(lz_fresnel_dielectric(0.5, 1, 1.33, NULL, NULL), 0.05912559924739229, 1e-14);
+    /* grazing: 1 */
+    CHECK_NEAR(lz_fresnel_dielectric(0, 1, 1.5, NULL, NULL), 1.0, 1e-15);
+}
+
+TEST(chapter_fresnel_total_internal_reflection)
+{
+    /* glass -> air: critical angle asin(1/1.5) = 41.81 degrees */
+    CHECK_NEAR(lz_fresnel_dielectric(cos(40 * DEG), 1.5, 1, NULL, NULL), 0.24529120428691079,
+               1e-13);
+    CHECK_NEAR(lz_fresnel_dielectric(cos(42 * DEG), 1.5, 1, NULL, NULL), 1.0, 0);
+    CHECK_NEAR(lz_fresnel_dielectric(S2, 1.5, 1, NULL, NULL), 1.0, 0);
+    CHECK_NEAR(lz_fresnel_transmittance(S2, 1.5, 1), 0.0, 0);
+}
+
+TEST(chapter_fresnel_energy_conservation)
+{
+    /* Non-absorbing dielectrics: R (from the reflection amplitudes) + T (from the
+     * transmission amplitudes, scaled by n_t cos_t / n_i cos_i) = 1, both ways across the
+     * surface, over a sweep of angles and indices. */
+    static const double ior[] = { 1.0003, 1.1, 1.33, 1.5, 1.9, 2.42, 4.0 };
+    int n = 0;
+    double worst = 0;
+    for (size_t k = 0; k < sizeof ior / sizeof ior[0]; k++)
+        for (int dir = 0; dir < 2; dir++)
+            for (int a = 0; a < 90; a++) {
+                double ci = cos(a * DEG);
+                double ni = dir ? ior[k] : 1.0, nt = dir ? 1.0 : ior[k];
+                double R = lz_fresnel_dielectric(ci, ni, nt, NULL, NULL);
+                double T = lz_fresnel_transmittance(ci, ni, nt);
+                CHECK(R >= 0 && R <= 1);
+                double e = fabs(R + T - 1.0);
+                if (e > worst)
+                    worst = e;
+                n++;
+            }
+    CHECK_EQ(n, 7 * 2 * 90);
+    CHECK_NEAR(worst, 0, 1e-13);
+}
+
+TEST(chapter_fresnel_conductor)
+{
+    /* normal incidence: ((n-1)^2 + k^2) / ((n+1)^2 + k^2) */
+    CHECK_NEAR(lz_fresnel_conductor(1, 0.2, 3), 9.64 / 10.44, 1e-14);
+    /* 60 degrees, from the textbook a/b form (Rs with a, b; Rp = Rs*((a - s t)^2 + b^2)/...) */
+    CHECK_NEAR(lz_fresnel_conductor(0.5, 0.2, 3), 0.9184110846593687, 1e-12);
+    /* k = 0 is the dielectric */
+    CHECK_NEAR(lz_fresnel_conductor(S2, 1.5, 0), 0.05023991101223594, 1e-14);
+    CHECK_NEAR(lz_fresnel_conductor(0, 0.2, 3), 1.0, 1e-12);
+    lz_rgb F = lz_fresnel_conductor_rgb(1, rgb(0.2, 1.5, 0.2), rgb(3, 0, 0));
+    CHECK_NEAR(F.r, 9.64 / 10.44, 1e-14);
+    CHECK_NEAR(F.g, 0.04, 1e-15);
+    CHECK_NEAR(F.b, 0.64 / 1.44, 1e-15); /* n = 0.2, k = 0: (0.8/1.2)^2 */
+}
+
+TEST(chapter_fresnel_split_indices)
+{
+    lz_interior glass, water;
+    lz_interior_default(&glass);
+    lz_interior_default(&water);
+    glass.ior = 1.5;
+    water.ior = 1.33;
+    lz_ilist il;
+    il.n = 0;
+    double ni, nt;
+    lz_chapter_indices(&il, &glass, &ni, &nt);
+    CHECK_NEAR(ni, 1, 0);
+    CHECK_NEAR(nt, 1.5, 0);
+    lz_ilist_append(&il, &water);
+    lz_chapter_indices(&il, &glass, &ni, &nt); /* glass inside water */
+    CHECK_NEAR(ni, 1.33, 0);
+    CHECK_NEAR(nt, 1.5, 0);
+    lz_ilist_append(&il, &glass);
+    lz_chapter_indices(&il, &glass, &ni, &nt); /* leaving the glass into the water */
+    CHECK_NEAR(ni, 1.5, 0);
+    CHECK_NEAR(nt, 1.33, 0);
+
+    lz_finish f;
+    lz_finish_default(&f);
+    f.fresnel_split = 1;
+    lz_rgb refl;
+    double rw, ft;
+    il.n = 0;
+    lz_chapter_fresnel_split(&f, 1, &il, &glass, 0.5, &refl, &rw, &ft);
+    CHECK_NEAR(refl.r, 0.04, 1e-15);
+    CHECK_NEAR(ft, 0.96, 1e-15);
+    CHECK_NEAR(refl.r + ft, 1.0, 0);
+    CHECK_NEAR(rw, 0.02, 1e-15);
+}
+
+/* ---- lights ---- */
+
+TEST(chapter_attenuation_kinds)
+{
+    lz_light l;
+    lz_light_default(&l);
+    lz_vec3 L = v3(0, 0, 1);
+    CHECK_NEAR(lz_light_attenuation(&l, L, 2), 1.0, 0); /* none */
+    l.atten_kind = 1;
+    CHECK_NEAR(lz_light_attenuation(&l, L, 2), 0.25, 0);
+    l.atten_kind = 2;
+    l.c1 = 1;
+    l.c2 = 0.5;
+    l.c3 = 0.25;
+    CHECK_NEAR(lz_light_attenuation(&l, L, 2), 1.0 / 3.0, 1e-15); /* 1 + 1 + 1 */
+    l.c1 = 0.1;
+    l.c2 = l.c3 = 0;
+    CHECK_NEAR(lz_light_attenuation(&l, L, 2), 1.0, 0); /* min(1/0.1, 1) */
+}
+
+TEST(chapter_spot_model)
+{
+    lz_light l;
+    lz_light_default(&l);
+    l.pos = v3(0, 0, 0);
+    l.point_at = v3(0, 0, 5);
+    l.chapter_spot = 1;
+    l.spot_exponent = 2;
+    l.spot_cutoff_deg = 30;
+    /* L points from the surface point back to the light: a point 20 degrees off the axis */
+    lz_vec3 to_point = v3(sin(20 * DEG), 0, cos(20 * DEG));
+    CHECK_NEAR(lz_chapter_spot_factor(&l, v3_neg(to_point)), 0.8830222215594891, 1e-14);
+    CHECK_NEAR(lz_light_attenuation(&l, v3_neg(to_point), 3), 0.8830222215594891, 1e-14);
+    to_point = v3(sin(35 * DEG), 0, cos(35 * DEG));
+    CHECK_NEAR(lz_chapter_spot_factor(&l, v3_neg(to_point)), 0.0, 0);
+    CHECK_NEAR(lz_chapter_spot_factor(&l, v3(0, 0, -1)), 1.0, 1e-15); /* on the axis */
+    l.spot_exponent = 0; /* a hard-edged cone */
+    to_point = v3(sin(29 * DEG), 0, cos(29 * DEG));
+    CHECK_NEAR(lz_chapter_spot_factor(&l, v3_neg(to_point)), 1.0, 0);
+}
+
+TEST(chapter_distant_light)
+{
+    lz_light l;
+    lz_light_default(&l);
+    l.pos = v3(0, 10, 0);
+    l.point_at = v3(0, 0, 0);
+    l.distant = 1;
+    l.parallel = 1;
+    l.kind = LZ_LIGHT_PARALLEL;
+    lz_vec3 L;
+    double d;
+    /* a point far beyond the light's location still sees it, along +y */
+    lz_light_ray(&l, v3(3, 50, -2), v3(0, 0, 0), &L, &d);
+    CHECK_NEAR(L.y, 1.0, 1e-15);
+    CHECK_NEAR(d, LZ_MAX_DISTANCE, 0);
+    CHECK_NEAR(lz_light_attenuation(&l, L, d), 1.0, 0);
+}
+
+TEST(chapter_stratified_samples)
+{
+    /* 16 samples: one in each cell of the 4x4 grid, all inside the light */
+    int count[16] = { 0 };
+    for (int k = 0; k < 16; k++) {
+        double u, v;
+        lz_chapter_stratified(16, k, 7, 99, &u, &v);
+        CHECK(u >= -0.5 && u < 0.5 && v >= -0.5 && v < 0.5);
+        int i = (int)floor((u + 0.5) * 4), j = (int)floor((v + 0.5) * 4);
+        count[j * 4 + i]++;
+    }
+    for (int c = 0; c < 16; c++)
+        CHECK_EQ(count[c], 1);
+    /* reproducible for a seed, different for another */
+    double u1, v1, u2, v2, u3, v3_;
+    lz_chapter_stratified(5, 4, 1, 123, &u1, &v1);
+    lz_chapter_stratified(5, 4, 1, 123, &u2, &v2);
+    lz_chapter_stratified(5, 4, 2, 123, &u3, &v3_);
+    CHECK_NEAR(u1, u2, 0);
+    CHECK_NEAR(v1, v2, 0);
+    CHECK(u1 != u3 || v1 != v3_);
+    /* the mean of many samples is the light's centre */
+    double su = 0, sv = 0;
+    for (int k = 0; k < 400; k++) {
+        double u, v;
+        lz_chapter_stratified(400, k, 3, 5, &u, &v);
+        su += u;
+        sv += v;
+    }
+    CHECK_NEAR(su / 400, 0, 2e-3);
+    CHECK_NEAR(sv / 400, 0, 2e-3);
+}
+
+/* Half of a square light hidden by a wall through its centre: the stratified average tends to 1/2. */
+TEST(chapter_area_half_shadow)
+{
+    pt_result r;
+    pt_parse(&r, "light_source { <0, 10, 0> rgb 1 area_light <2, 0, 0>, <0, 0, 2>, 2, 2\n"
+                 "#ifdef (luz) area_samples 64 area_seed 3 #end }\n"
+                 "box { <0, 4.9, -5>, <5, 5, 5> }\n");
+    PT_OK(&r);
+    CHECK_EQ(r.s->lights[0].area_samples, 64);
+    CHECK(lz_scene_commit(r.s, 1));
+    lz_shadow_ctx ctx;
+    CHECK(lz_shadow_ctx_init(&ctx, r.s));
+    lz_ilist il;
+    il.n = 0;
+    lz_vec3 L = v3(0, 1, 0);
+    /* a point right below the wall's edge: the half of the light with x > 0 is hidden */
+    lz_rgb c = lz_light_shadow(&ctx, &r.s->lights[0], 0, v3(0, 0, 0), L, 10, &il, rgb(1, 1, 1));
+    CHECK_NEAR(c.r, 0.5, 1e-12); /* 8x8 strata split exactly at the centre line */
+    lz_shadow_ctx_free(&ctx);
+    pt_free(&r);
+}
+
+/* ---- syntax ---- */
+
+TEST(chapter_parse_finish)
+{
+    pt_result r;
+    pt_parse(&r, "sphere { 0, 1 finish { diffuse 0.7\n"
+                 "#ifdef (luz) specular_model phong ks 0.2 kn 12 #end } }\n"
+                 "sphere { 0, 1 finish { diffuse 0.7\n"
+                 "#ifdef (luz) blinn_half_angle 60 ks_rule #end } }\n"
+                 "sphere { 0, 1 finish { #ifdef (luz) specular_model romney ks 1\n"
+                 "fresnel_split conductor <0.2, 0.5, 1.1>, <3, 2.5, 2> #end } }\n"
+                 "sphere { 0, 1 finish { #ifdef (luz) ks_fresnel 1.7 fresnel_split off #end } }\n");
+    PT_OK(&r);
+    const lz_finish *f = &r.s->objects[0]->texture->finish;
+    CHECK_EQ(f->specular_model, LZ_SPECULAR_PHONG);
+    CHECK_NEAR(f->ks, 0.2, 0);
+    CHECK_NEAR(f->kn, 12, 0);
+    f = &r.s->objects[1]->texture->finish;
+    CHECK_EQ(f->specular_model, LZ_SPECULAR_BLINN);
+    CHECK_NEAR(f->kn, 1.0, 1e-12);
+    CHECK_NEAR(f->ks, 1.0 - lz_f32(0.7), 1e-15);
+    f = &r.s->objects[2]->texture->finish;
+    CHECK_EQ(f->specular_model, LZ_SPECULAR_ROMNEY);
+    CHECK_EQ(f->fresnel_split, 1);
+    CHECK_EQ(f->conductor, 1);
+    CHECK_NEAR(f->cond_n.g, 0.5, 0);
+    CHECK_NEAR(f->cond_k.b, 2, 0);
+    f = &r.s->objects[3]->texture->finish;
+    CHECK_EQ(f->ks_fresnel, 1);
+    CHECK_NEAR(f->ks_fresnel_ior, 1.7, 0);
+    CHECK_EQ(f->fresnel_split, 0);
+    CHECK_EQ(r.d.count, 0);
+    pt_free(&r);
+}
+
+TEST(chapter_parse_range_warnings)
+{
+    pt_result r;
+    pt_parse(&r, "sphere { 0, 1 finish {\n"
+                 "  diffuse 1.2 #ifdef (luz) specular_model blinn ks 1.5 kn 3 #end } }\n"
+                 "sphere { 0, 1 finish { diffuse 1.2 ambient 2 } }\n");
+    PT_OK(&r);
+    CHECK_CONTAINS(r.all, "t.pov:2:3: warning: k_d (diffuse 1.2");
+    CHECK_CONTAINS(r.all, "t.pov:2:3: warning: k_s (ks 1.5)");
+    CHECK_EQ(r.d.count, 2); /* the POV-Ray finish on line 3 is not the chapter's business */
+    pt_free(&r);
+    pt_parse(&r, "sphere { 0, 1 finish { #ifdef (luz) blinn_half_angle 95 #end } }\n");
+    CHECK(r.st != LUZ_OK);
+    CHECK_CONTAINS(r.first, "blinn_half_angle must lie between 0 and 90");
+    pt_free(&r);
+    pt_parse(&r, "sphere { 0, 1 finish { #ifdef (luz) specular_model cook #end } }\n");
+    CHECK(r.st != LUZ_OK);
+    CHECK_CONTAINS(r.first, "t.pov:1:52: error: expected pov, phong, blinn or romney");
+    pt_free(&r);
+}
+
+TEST(chapter_parse_light)
+{
+    pt_result r;
+    pt_parse(&r, "light_source { <0, 5, 0> rgb 1\n"
+                 "#ifdef (luz) ambient rgb <0.1, 0.2, 0.3> attenuation quadratic 1, 0.5, 0.25\n"
+                 "spot_exponent 4 spot_cutoff 25 #end point_at <0, 0, 0> }\n"
+                 "light_source { <0, 5, 0> rgb 1 #ifdef (luz) attenuation inverse_square #end }\n"
+                 "light_source { <1, 1, 1> rgb 1 #ifdef (luz) distant #end }\n");
+    PT_OK(&r);
+    const lz_light *l = &r.s->lights[0];
+    CHECK_NEAR(l->ambient.g, lz_f32(0.2), 0);
+    CHECK_EQ(l->atten_kind, 2);
+    CHECK_NEAR(l->c2, 0.5, 0);
+    CHECK_NEAR(l->c3, 0.25, 0);
+    CHECK_EQ(l->chapter_spot, 1);
+    CHECK_NEAR(l->spot_exponent, 4, 0);
+    CHECK_NEAR(l->spot_cutoff_deg, 25, 0);
+    CHECK_EQ(l->kind, LZ_LIGHT_POINT);
+    CHECK_EQ(r.s->lights[1].atten_kind, 1);
+    CHECK_EQ(r.s->lights[2].distant, 1);
+    CHECK_EQ(r.s->lights[2].kind, LZ_LIGHT_PARALLEL);
+    pt_free(&r);
+    pt_parse(&r, "light_source { 0 rgb 1 #ifdef (luz) attenuation linear #end }\n");
+    CHECK(r.st != LUZ_OK);
+    CHECK_CONTAINS(r.first, "expected none, inverse_square or quadratic");
+    pt_free(&r);
+}
+
+/* ---- in the ray tree ---- */
+
+TEST(chapter_trace_fresnel_split)
+{
+    /* A glass sphere seen head-on: the hit's reflectivity is F_r = 0.04 and its transmission
+     * filter F_t = 0.96 (pigment transmit 1). */
+    pt_result r;
+    pt_parse(&r, "sphere { <0, 0, 5>, 1 pigment { rgbt 1 } finish { ambient 0 diffuse 0\n"
+                 "#ifdef (luz) fresnel_split #end } interior { ior 1.5 } }\n");
+    PT_OK(&r);
+    CHECK(lz_scene_commit(r.s, 1));
+    lz_tracer t;
+    CHECK(lz_tracer_init(&t, r.s));
+    lz_explain ex;
+    memset(&ex, 0, sizeof ex);
+    ex.cur = -1;
+    t.ex = &ex;
+    lz_ray ray;
+    ray.o = v3(0, 0, 0);
+    ray.d = v3(0, 0, 1);
+    lz_ilist il;
+    il.n = 0;
+    lz_trace_ray(&t, &ray, &il, 0, 1.0, LZ_RAY_PRIMARY, LZ_RAYF_IMAGE);
+    CHECK(ex.n > 1);
+    CHECK_NEAR(ex.nodes[0].refl.r, 0.04, 1e-12);
+    CHECK_NEAR(ex.nodes[0].fil.r, 0.96, 1e-12);
+    lz_ex_free(&ex);
+    lz_tracer_free(&t);
+    pt_free(&r);
+}
