@@ -11,6 +11,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "geom/chapter.h"
 #include "shade/chapter.h"
 
 /* The text of a token, keyword or identifier (phong, on, off are POV-Ray keywords). */
@@ -207,10 +208,47 @@ void pz_chapter_light_done(pz *P, lz_light *l, const pz_tok *at)
         pz_warn_at(P, at, LUZ_SEVERITY_WARNING, "area_samples without area_light has no effect");
 }
 
-int pz_chapter_mesh_item(pz *P, lz_mesh *m, const pz_tok *t)
+int pz_chapter_mesh_item(pz *P, pz_obj *ob)
 {
-    (void)P;
-    (void)m;
-    (void)t;
+    static const char *const modes[] = { "pov", "flat", "gouraud", "phong" };
+    pz_tok t = *pz_peek(P);
+    if (t.type != TK_IDENT || ob->kind != PO_SHAPE || ob->o.shape != LZ_SHAPE_MESH ||
+        !ob->o.u.mesh.mesh)
+        return 0;
+    lz_mesh *m = ob->o.u.mesh.mesh;
+    if (tok_is(&t, "tonalization")) {
+        pz_next(P);
+        pz_tok k = *pz_next(P);
+        for (int i = 0; i < 4; i++)
+            if (tok_is(&k, modes[i])) {
+                m->tonal = i;
+                return 1;
+            }
+        pz_fatal_at(P, &k, "expected pov, flat, gouraud or phong after 'tonalization'");
+    }
+    if (tok_is(&t, "crease_angle")) {
+        pz_next(P);
+        pz_tok at = *pz_peek(P);
+        double a = pz_float(P);
+        if (!(a >= 0.0 && a <= 180.0))
+            pz_fatal_at(P, &at, "crease_angle must lie between 0 and 180 degrees");
+        m->crease_deg = a > 0.0 ? a : 1e-9; /* 0 stays distinct from "not given" */
+        return 1;
+    }
     return 0;
+}
+
+void pz_chapter_mesh_done(pz *P, pz_obj *ob, const pz_tok *kw)
+{
+    if (ob->kind != PO_SHAPE || ob->o.shape != LZ_SHAPE_MESH || !ob->o.u.mesh.mesh)
+        return;
+    lz_mesh *m = ob->o.u.mesh.mesh;
+    if (m->tonal == LZ_TONAL_POV)
+        return;
+    if (m->crease_deg == 0.0)
+        m->crease_deg = LZ_CHAPTER_CREASE_DEFAULT;
+    int has_normals = m->normals && m->ntris_idx;
+    if ((m->tonal == LZ_TONAL_GOURAUD || m->tonal == LZ_TONAL_PHONG) && !has_normals &&
+        !lz_chapter_mesh_normals(m, m->crease_deg))
+        pz_fatal_at(P, kw, "out of memory for the mesh's vertex normals");
 }

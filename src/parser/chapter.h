@@ -25,8 +25,8 @@
  *   distant                             constant-luminance distant light along location - point_at
  *   area_samples N  area_seed S         stratified-jittered area_light sampling
  * }
- * mesh / mesh2 { ...
- *   tonalization flat | gouraud | phong   crease_angle DEG
+ * mesh / mesh2 { triangles or lists ...      (after them, among the object modifiers)
+ *   tonalization pov | flat | gouraud | phong   crease_angle DEG (default 60)
  * }
  * A finish using a chapter model warns (with the position) when k_a, k_d or
  * k_s lies outside [0, 1].
@@ -46,7 +46,9 @@ void pz_chapter_finish_done(pz *P, lz_finish *f, const pz_tok *at);
 int pz_chapter_light_item(pz *P, lz_light *l, const pz_tok *t);
 /* After a light_source body: consistency of the chapter settings. */
 void pz_chapter_light_done(pz *P, lz_light *l, const pz_tok *at);
-/* t: the token just taken in a mesh body; returns 1 if it was a chapter word. */
-int pz_chapter_mesh_item(pz *P, lz_mesh *m, const pz_tok *t);
+/* In a mesh or mesh2 after its triangles: takes one chapter word and its value (1), or nothing (0). */
+int pz_chapter_mesh_item(pz *P, pz_obj *ob);
+/* After a mesh body: computed vertex normals for gouraud / phong meshes without normals. */
+void pz_chapter_mesh_done(pz *P, pz_obj *ob, const pz_tok *kw);
 
 #endif

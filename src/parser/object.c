@@ -13,6 +13,7 @@
  * transforms accumulate in lz_object.xform (object -> world).
  */
 #include "parser/pstate.h"
+#include "parser/chapter.h" /* luz-only chapter hooks (issue 5) */
 
 #include <math.h>
 #include <string.h>
@@ -526,6 +527,9 @@ pz_obj *pz_parse_object(pz *P, const pz_tok *kw)
         else
             pz_parse_mesh2(P, ob);
         pz_object_mods(P, ob);
+        while (pz_chapter_mesh_item(P, ob)) /* luz-only chapter hook (parser/chapter.c) */
+            pz_object_mods(P, ob);
+        pz_chapter_mesh_done(P, ob, kw);
         pz_close(P, &open, pz_kw_name(kw->kw));
         break;
     }

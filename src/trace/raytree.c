@@ -19,6 +19,8 @@
 #include "scene/accel.h"
 #include "shade/shade.h"
 #include "shade/chapter.h" /* luz-only chapter hooks (issue 5) */
+#include "geom/chapter.h"
+#include "trace/chapter.h"
 #include "trace/explain.h"
 
 int lz_tracer_init(lz_tracer *t, const lz_scene *s)
@@ -217,6 +219,10 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
     /* Lights (section 2.1). */
     int lit = f->diffuse != 0.0 || f->diffuse_back != 0.0 || f->specular != 0.0 ||
               f->phong != 0.0 || (f->specular_model != LZ_SPECULAR_POV && f->ks != 0.0);
+    if (lz_chapter_tonal(o)) { /* luz-only chapter hook (issue 5): flat / gouraud meshes */
+        res = lz_chapter_tonal_local(t, r, il, h, P);
+        lit = 0;
+    }
     for (size_t i = 0; lit && i < s->nlights; i++) {
         const lz_light *l = &s->lights[i];
         lz_ex_light *el = ex ? lz_ex_light_new(ex, node) : NULL;

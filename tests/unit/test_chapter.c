@@ -17,6 +17,9 @@
 #include "shade/shade.h"
 #include "trace/explain.h"
 #include "trace/raytree.h"
+#include "trace/trace.h"
+#include "geom/chapter.h"
+#include <stdlib.h>
 
 #define S2 0.70710678118654752440 /* 1/sqrt 2 */
 #define DEG (3.14159265358979323846 / 180.0)
@@ -498,5 +501,140 @@ TEST(chapter_trace_fresnel_split)
     CHECK_NEAR(ex.nodes[0].fil.r, 0.96, 1e-12);
     lz_ex_free(&ex);
     lz_tracer_free(&t);
+    pt_free(&r);
+}
+
+/* ---- tonalization of meshes ---- */
+
+/* A unit cube as 12 triangles (two per face, split along different diagonals). */
+static void cube_mesh(lz_mesh *m)
+{
+    static const float v[8][3] = { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 },
+                                   { 0, 0, 1 }, { 1, 0, 1 }, { 1, 1, 1 }, { 0, 1, 1 } };
+    static const int q[6][4] = { { 0, 3, 2, 1 }, { 4, 5, 6, 7 }, { 0, 1, 5, 4 },
+                                 { 3, 7, 6, 2 }, { 0, 4, 7, 3 }, { 1, 2, 6, 5 } };
+    memset(m, 0, sizeof *m);
+    m->ntris = 12;
+    m->nverts = 36;
+    m->verts = malloc(36 * 3 * sizeof(float));
+    m->tris = malloc(36 * sizeof(uint32_t));
+    for (int f = 0; f < 6; f++) {
+        /* outward winding; odd faces split along the other diagonal */
+        int a[6] = { q[f][0], q[f][1], q[f][2], q[f][0], q[f][2], q[f][3] };
+        int b[6] = { q[f][0], q[f][1], q[f][3], q[f][1], q[f][2], q[f][3] };
+        const int *c = (f & 1) ? b : a;
+        for (int i = 0; i < 6; i++) {
+            memcpy(m->verts + 3 * (f * 6 + i), v[c[i]], 3 * sizeof(float));
+            m->tris[f * 6 + i] = (uint32_t)(f * 6 + i);
+        }
+    }
+}
+
+static void mesh_release(lz_mesh *m)
+{
+    free(m->verts);
+    free(m->tris);
+    free(m->normals);
+    free(m->ntris_idx);
+    free(m->flat);
+}
+
+/* Normal of the corner of triangle t at the vertex nearest p. */
+static lz_vec3 corner_normal(const lz_mesh *m, uint32_t t, lz_vec3 p)
+{
+    for (int c = 0; c < 3; c++) {
+        const float *v = m->verts + 3 * m->tris[3 * t + (uint32_t)c];
+        if (fabs(v[0] - p.x) + fabs(v[1] - p.y) + fabs(v[2] - p.z) < 1e-6) {
+            const float *n = m->normals + 3 * m->ntris_idx[3 * t + (uint32_t)c];
+            return v3(n[0], n[1], n[2]);
+        }
+    }
+    return v3(0, 0, 0);
+}
+
+TEST(chapter_mesh_normals_crease)
+{
+    lz_mesh m;
+    cube_mesh(&m);
+    /* crease 60: the faces meet at 90 degrees, so each corner keeps its face's normal */
+    CHECK(lz_chapter_mesh_normals(&m, 60));
+    CHECK_EQ(m.nnormals, 36);
+    for (uint32_t t = 0; t < 12; t++)
+        CHECK_EQ(m.flat[t], 1);
+    lz_vec3 n = corner_normal(&m, 0, v3(0, 0, 0)); /* bottom face z = 0, outward -z */
+    CHECK_NEAR(fabs(n.z), 1, 1e-7);
+    mesh_release(&m);
+    /* crease 100: averaged across the edges, angle-weighted: every face has 90 degrees at a
+     * cube corner however it is split, so the corner normal is (1,1,1)/sqrt 3 in magnitude */
+    cube_mesh(&m);
+    CHECK(lz_chapter_mesh_normals(&m, 100));
+    for (uint32_t t = 0; t < 12; t++) {
+        n = corner_normal(&m, t, v3(1, 1, 1));
+        if (n.x == 0 && n.y == 0 && n.z == 0)
+            continue; /* triangle without that corner */
+        CHECK_NEAR(fabs(n.x), 1 / sqrt(3.0), 1e-6);
+        CHECK_NEAR(fabs(n.y), 1 / sqrt(3.0), 1e-6);
+        CHECK_NEAR(fabs(n.z), 1 / sqrt(3.0), 1e-6);
+    }
+    mesh_release(&m);
+}
+
+static lz_rgb tonal_pixel(const char *mode, lz_vec3 target)
+{
+    char text[600];
+    snprintf(text, sizeof text,
+             "light_source { 0 rgb 1 }\n"
+             "mesh { triangle { <-1, -1, 5>, <1, -1, 5>, <0, 1, 5> }\n"
+             "#ifdef (luz) tonalization %s #end\n"
+             "pigment { rgb 1 } finish { ambient 0 diffuse 1 } }\n",
+             mode);
+    pt_result r;
+    pt_parse(&r, text);
+    PT_OK(&r);
+    CHECK(lz_scene_commit(r.s, 1));
+    lz_ray ray;
+    ray.o = v3(0, 0, 0);
+    ray.d = v3_norm(target);
+    lz_rgb c = lz_trace_primary(r.s, &ray);
+    pt_free(&r);
+    return c;
+}
+
+TEST(chapter_tonal_flat_gouraud_phong)
+{
+    /* Light at the eye: N.L at a point of the plane z = 5 is 5/|p|.  Vertices: 5/sqrt 27
+     * (twice) and 5/sqrt 26; the centroid (0, -1/3, 5): 5/sqrt(25 + 1/9). */
+    double v0 = 5 / sqrt(27.0), v2 = 5 / sqrt(26.0), cen = 5 / sqrt(25 + 1.0 / 9.0);
+    /* at (0, 0, 5): barycentric weights 1/4, 1/4, 1/2 */
+    lz_rgb flat = tonal_pixel("flat", v3(0, 0, 5));
+    lz_rgb gour = tonal_pixel("gouraud", v3(0, 0, 5));
+    lz_rgb phong = tonal_pixel("phong", v3(0, 0, 5));
+    lz_rgb pov = tonal_pixel("pov", v3(0, 0, 5));
+    CHECK_NEAR(flat.r, cen, 1e-6);
+    CHECK_NEAR(gour.r, 0.5 * v0 + 0.5 * v2, 1e-6);
+    CHECK_NEAR(phong.r, 1.0, 1e-9);
+    CHECK_NEAR(pov.r, 1.0, 1e-9);
+    /* flat: the same colour anywhere on the triangle */
+    lz_rgb flat2 = tonal_pixel("flat", v3(0.3, -0.8, 5));
+    CHECK_NEAR(flat2.r, cen, 1e-6);
+    /* gouraud at a vertex's neighbourhood tends to that vertex's colour */
+    lz_rgb g2 = tonal_pixel("gouraud", v3(0, 0.999, 5));
+    CHECK_NEAR(g2.r, v2, 1e-3);
+}
+
+TEST(chapter_parse_tonalization)
+{
+    pt_result r;
+    pt_parse(&r, "mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> } triangle { <1,0,0>, <1,1,0>, "
+                 "<0,1,0> }\n #ifdef (luz) tonalization gouraud crease_angle 30 #end }\n"
+                 "mesh { triangle { <0,0,0>, <1,0,0>, <0,1,0> } #ifdef (luz) tonalization "
+                 "smooth #end }\n");
+    CHECK(r.st != LUZ_OK);
+    CHECK_CONTAINS(r.first, "t.pov:3:73: error: expected pov, flat, gouraud or phong");
+    CHECK_EQ(r.s->objects[0]->u.mesh.mesh->tonal, LZ_TONAL_GOURAUD);
+    CHECK_NEAR(r.s->objects[0]->u.mesh.mesh->crease_deg, 30, 0);
+    CHECK(r.s->objects[0]->u.mesh.mesh->normals != NULL); /* computed */
+    /* coplanar triangles: the shared vertices' normals are the common face normal */
+    CHECK_EQ(r.s->objects[0]->u.mesh.mesh->flat[0], 1);
     pt_free(&r);
 }
