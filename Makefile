@@ -320,3 +320,9 @@ build/test/preview_window: tests/preview/window_test.c build/libluz.a
 test: build/test/preview_window
 
 -include $(LZ_PREVIEW_OBJ:.o=.d) $(LZ_PREVIEW_TOBJ:.o=.d) $(LZ_PREVIEW_TEST_OBJ:.o=.d)
+
+# ---- gallery (chapter branch) ----
+# The illumination chapter's scenes (reference_scenes/chapter/) on one page.
+.PHONY: gallery
+gallery: build/luz
+	@sh tools/gallery.sh
