@@ -326,3 +326,7 @@ test: build/test/preview_window
 .PHONY: gallery
 gallery: build/luz
 	@sh tools/gallery.sh
+# The chapter scenes that have a POV-Ray equivalent, against a live POV-Ray.
+.PHONY: gallery-xcheck
+gallery-xcheck: build/luz build/tools/imgdiff
+	@sh tools/gallery.sh --xcheck

@@ -4,24 +4,51 @@
 # into build/gallery/ and write build/gallery/index.html, one figure per scene with its
 # caption: the scene's first comment line, without the leading "// Chapter: ".
 #
-# Usage: sh tools/gallery.sh [-W width] [-H height] [-t threads]
+# With --xcheck, instead: render the scenes of reference_scenes/chapter/xcheck.list with
+# luz and with POV-Ray (the cross-check's options) at 160x120 and compare them with
+# build/tools/imgdiff's default thresholds; one line a scene, exit 1 if one differs.
+#
+# Usage: sh tools/gallery.sh [-W width] [-H height] [-t threads] [--xcheck]
 # Run from the top of the source tree after building build/luz (LUZ overrides it).
 
 LUZ=${LUZ:-build/luz}
 W=320
 H=240
 T=0
+XCHECK=0
 while [ $# -gt 0 ]; do
     case $1 in
     -W) W=$2; shift 2 ;;
     -H) H=$2; shift 2 ;;
     -t) T=$2; shift 2 ;;
+    --xcheck) XCHECK=1; shift ;;
     *) sed -n '/^# Usage:/,/^# Run from/p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2 ;;
     esac
 done
 SRC=reference_scenes/chapter
 OUT=build/gallery
 mkdir -p "$OUT" || exit 1
+
+if [ $XCHECK = 1 ]; then
+    IMGDIFF=${IMGDIFF:-build/tools/imgdiff}
+    POVRAY=${POVRAY:-povray}
+    command -v "$POVRAY" >/dev/null 2>&1 || { echo "gallery: no $POVRAY on PATH" >&2; exit 2; }
+    bad=0
+    for name in $(grep -v '^#' "$SRC/xcheck.list"); do
+        sc=$SRC/$name.pov
+        "$POVRAY" +I"$sc" +O"$OUT/$name.pov.ppm" +W160 +H120 -A -D -GA +FP16 File_Gamma=1.0 \
+            +WT1 </dev/null >"$OUT/$name.pov.log" 2>&1
+        "$LUZ" "$sc" -o "$OUT/$name.luz.ppm" -W 160 -H 120 --bits 16 --linear -q -t 1 \
+            </dev/null 2>"$OUT/$name.luz.log"
+        if res=$("$IMGDIFF" "$OUT/$name.pov.ppm" "$OUT/$name.luz.ppm" 2>&1); then
+            echo "PASS $name: $(echo "$res" | tail -1 | sed 's/^.*160x120 //')"
+        else
+            echo "FAIL $name: $(echo "$res" | tail -1)"
+            bad=1
+        fi
+    done
+    exit $bad
+fi
 
 # Escape text for HTML.
 html() { sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g'; }

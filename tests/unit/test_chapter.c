@@ -638,3 +638,25 @@ TEST(chapter_parse_tonalization)
     CHECK_EQ(r.s->objects[0]->u.mesh.mesh->flat[0], 1);
     pt_free(&r);
 }
+
+/* ---- the chapter's models that POV-Ray has under another name ---- */
+
+TEST(chapter_phong_blinn_match_pov)
+{
+    /* (R.V)^n with R the mirrored light is POV-Ray's phong (R.L)^n with R the mirrored view
+     * ray; (N.H)^n is POV-Ray's specular with roughness 1/n (section 2.1). */
+    lz_finish f;
+    lz_finish_default(&f);
+    f.phong = 1;
+    f.phong_size = 17;
+    f.specular = 1;
+    f.roughness_exp = 17;
+    lz_vec3 N = v3_norm(v3(0.1, 1, -0.2));
+    for (int i = 0; i < 20; i++) {
+        lz_vec3 L = v3_norm(v3(cos(i * 0.7), 1.2, sin(i * 0.7)));
+        lz_vec3 D = v3_norm(v3(0.3 * sin(i * 1.3), -1, 0.4 * cos(i * 0.4)));
+        double pov_phong = lz_shade_phong(&f, D, N, L), pov_spec = lz_shade_specular(&f, D, N, L);
+        CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_PHONG, 17, v3_neg(D), N, L, 1), pov_phong, 1e-12);
+        CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_BLINN, 17, v3_neg(D), N, L, 1), pov_spec, 1e-12);
+    }
+}
