@@ -25,8 +25,7 @@ lz_rgb lz_chapter_local_at(lz_tracer *t, const lz_object *o, lz_vec3 Q, lz_vec3 
     lz_colour pc = lz_pigment_eval(&tex->pigment, Q);
     lz_rgb C = lz_colour_rgb(&pc);
     double att = lz_colour_opacity(&pc);
-    lz_rgb res = lz_shade_ambient(f, C, att, s->globals.ambient_light);
-    res = rgb_add(res, lz_chapter_light_ambient(s, f, C, att));
+    lz_rgb res = lz_shade_ambient(f, C, att, t->ambient); /* global + per-light ambient */
     for (size_t i = 0; i < s->nlights; i++) {
         const lz_light *l = &s->lights[i];
         lz_vec3 L;
@@ -45,11 +44,11 @@ lz_rgb lz_chapter_local_at(lz_tracer *t, const lz_object *o, lz_vec3 Q, lz_vec3 
         if (!l->shadowless)
             lc = lz_light_shadow(&t->shadow, l, (int)i, Q, L, dist, il, lc);
         lz_rgb d, hl;
-        if (lz_chapter_local(f))
+        if (f->ks_fresnel)
             lz_chapter_shade_light(f, C, att, D, N, L, dist, o->interior->ior, lc,
                                    l->shadowless, back, &d, &hl);
         else
-            lz_shade_light(f, C, att, D, N, L, lc, l->shadowless, back, &d, &hl);
+            lz_shade_light(f, C, att, D, N, L, dist, lc, l->shadowless, back, &d, &hl);
         res = rgb_add(res, rgb_add(d, hl));
     }
     return res;

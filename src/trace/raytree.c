@@ -29,6 +29,12 @@ int lz_tracer_init(lz_tracer *t, const lz_scene *s)
     t->max_level = s->globals.max_trace_level;
     t->adc_bailout = s->globals.adc_bailout;
     t->ex = NULL;
+    t->depth = 0;
+    /* The chapter's k_a * sum of I_a,i rides on POV-Ray's ambient term; every light's
+     * ambient is 0 in POV-Ray scenes. */
+    t->ambient = s->globals.ambient_light;
+    for (size_t i = 0; i < s->nlights; i++)
+        t->ambient = rgb_add(t->ambient, s->lights[i].ambient);
     return lz_shadow_ctx_init(&t->shadow, s);
 }
 
@@ -187,13 +193,8 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
     if (lv > 0.0 && lv < 3.7 - 1e-9)
         att = 1.0 - (pc.f * rgb_max3(C) + pc.t); /* legacy scenes (section 2.1) */
 
-    lz_rgb res = lz_shade_ambient(f, C, att, s->globals.ambient_light);
-    {
-        /* luz-only chapter hook (issue 5): per-light ambient I_a,i (shade/chapter.c). */
-        lz_rgb la = lz_chapter_light_ambient(s, f, C, att);
-        if (!rgb_is_zero(la))
-            res = rgb_add(res, la);
-    }
+    /* t->ambient includes the chapter's per-light ambient I_a,i (issue 5). */
+    lz_rgb res = lz_shade_ambient(f, C, att, t->ambient);
     if (ex) {
         lz_ex_node *e = &ex->nodes[node];
         e->hit = 1;
@@ -260,11 +261,11 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
         }
         if (fabs(lc.r) > LZ_EPSILON || fabs(lc.g) > LZ_EPSILON || fabs(lc.b) > LZ_EPSILON) {
             lz_rgb d, hl;
-            if (lz_chapter_local(f)) /* luz-only chapter hook (issue 5): shade/chapter.c */
+            if (f->ks_fresnel) /* luz-only chapter hook (issue 5): k_s from Fresnel */
                 lz_chapter_shade_light(f, C, att, r->d, N, L, dist, o->interior->ior, lc,
                                        l->shadowless, back, &d, &hl);
             else
-                lz_shade_light(f, C, att, r->d, N, L, lc, l->shadowless, back, &d, &hl);
+                lz_shade_light(f, C, att, r->d, N, L, dist, lc, l->shadowless, back, &d, &hl);
             res = rgb_add(res, rgb_add(d, hl));
             if (el) {
                 el = &ex->lights[ex->nl - 1];
@@ -341,7 +342,7 @@ lz_rgb lz_trace_ray(lz_tracer *t, const lz_ray *r, const lz_ilist *il, int level
             ex = NULL; /* out of memory: trace on without recording this subtree */
     }
     lz_rgb col;
-    if (level >= t->max_level || weight < t->adc_bailout) {
+    if (level >= t->max_level || weight < t->adc_bailout || t->depth >= LZ_MAX_RAY_NESTING) {
         if (ex)
             ex->nodes[node].cut = level >= t->max_level ? LZ_EXC_MAX_LEVEL : LZ_EXC_BAILOUT;
         return rgb(0, 0, 0);
@@ -359,7 +360,9 @@ lz_rgb lz_trace_ray(lz_tracer *t, const lz_ray *r, const lz_ilist *il, int level
             ex->cur = node;
         else
             t->ex = NULL;
+        t->depth++;
         col = shade_hit(t, r, il, &h, child_level, weight, flags, node);
+        t->depth--;
         t->ex = saved;
         if (ex)
             ex->cur = parent;

@@ -660,3 +660,18 @@ TEST(chapter_phong_blinn_match_pov)
         CHECK_NEAR(lz_chapter_fs(LZ_SPECULAR_BLINN, 17, v3_neg(D), N, L, 1), pov_spec, 1e-12);
     }
 }
+
+TEST(chapter_fs_matches_shade_highlight)
+{
+    /* shade/finish.c's lz_shade_chapter_highlight (the tracer's path) is k_s * f_s too */
+    lz_finish f;
+    lz_finish_default(&f);
+    f.ks = 0.7;
+    f.kn = 9;
+    lz_vec3 N = v3(0, 0, 1), L = v3(S2, 0, S2), D = v3_norm(v3(-0.2, 0.1, -1));
+    for (int m = LZ_SPECULAR_PHONG; m <= LZ_SPECULAR_ROMNEY; m++) {
+        f.specular_model = (lz_specular_model)m;
+        CHECK_NEAR(lz_shade_chapter_highlight(&f, D, N, L, 1.7),
+                   0.7 * lz_chapter_fs(f.specular_model, 9, v3_neg(D), N, L, 1.7), 1e-14);
+    }
+}
