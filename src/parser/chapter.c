@@ -252,3 +252,19 @@ void pz_chapter_mesh_done(pz *P, pz_obj *ob, const pz_tok *kw)
         !lz_chapter_mesh_normals(m, m->crease_deg))
         pz_fatal_at(P, kw, "out of memory for the mesh's vertex normals");
 }
+
+int pz_chapter_torus_params(pz *P, pz_obj *ob)
+{
+    lz_object *o = &ob->o;
+    o->shape = LZ_SHAPE_TORUS;
+    pz_tok at = *pz_peek(P);
+    o->u.torus.major = pz_float(P);
+    pz_accept(P, ',');
+    o->u.torus.minor = pz_float(P);
+    if (!(o->u.torus.minor > 0.0) || !(o->u.torus.major >= 0.0))
+        pz_fatal_at(P, &at, "torus radii must be positive (major >= 0, minor > 0)");
+    if (pz_accept_kw(P, KW_sturm))
+        o->u.torus.sturm = 1;
+    /* POV-Ray keeps the torus in its own space: an identity transform is still one. */
+    return 1;
+}

@@ -51,4 +51,7 @@ int pz_chapter_mesh_item(pz *P, pz_obj *ob);
 /* After a mesh body: computed vertex normals for gouraud / phong meshes without normals. */
 void pz_chapter_mesh_done(pz *P, pz_obj *ob, const pz_tok *kw);
 
+/* torus { R, r [sturm] ... }: the parameters after the '{' (the torus is luz's, issue 5). */
+int pz_chapter_torus_params(pz *P, pz_obj *ob);
+
 #endif

@@ -50,7 +50,7 @@ static const char *const unsupported[] = {
     "specular_dummy", "spherical", "spiral1", "spiral2", "spline", "split_union",
     "spotted", "square", "statistics", "strength", "subsurface", "sum", "superellipsoid",
     "sys", "tga", "thickness", "threshold", "tiff", "tile2", "tiles", "tolerance", "toroidal",
-    "torus", "trace", "translucency", "triangular", "ttf", "turb_depth", "turbulence",
+    "trace", "translucency", "triangular", "ttf", "turb_depth", "turbulence",
     "uint16be", "uint16le", "uint8", "ultra_wide_angle", "use_alpha", "use_color",
     "use_colour", "use_index", "utf8", "uv_mapping", "variance", "vturbulence", "warp",
     "water_level", "waves", "wood", "wrinkles", "write", "emission_dummy",

@@ -24,6 +24,7 @@ int pz_is_object_kw(int kw)
     case KW_sphere: case KW_plane: case KW_box: case KW_cylinder: case KW_cone: case KW_disc:
     case KW_triangle: case KW_smooth_triangle: case KW_mesh: case KW_mesh2: case KW_union:
     case KW_object: case KW_light_source:
+    case KW_torus: /* chapter branch (issue 5) */
         return 1;
     default: return 0;
     }
@@ -476,6 +477,7 @@ static int parse_shape_params(pz *P, pz_obj *ob, const pz_tok *kw)
             o->u.disc.hole = pz_float(P);
         return 1;
     }
+    case KW_torus: return pz_chapter_torus_params(P, ob); /* chapter hook (parser/chapter.c) */
     default: return parse_triangle(P, ob, kw);
     }
 }

@@ -117,6 +117,7 @@ typedef enum lz_shape {
     LZ_SHAPE_DISC,
     LZ_SHAPE_TRIANGLE,        /* also smooth_triangle (has_normals) */
     LZ_SHAPE_MESH,            /* an instance of a shared lz_mesh */
+    LZ_SHAPE_TORUS,           /* chapter branch (issue 5): geom/torus.c */
     LZ_SHAPE_COUNT
 } lz_shape;
 
@@ -152,6 +153,7 @@ typedef struct lz_object {
             int smooth;
         } tri;
         struct { lz_mesh *mesh; int has_inside; lz_vec3 inside_vector; } mesh;
+        struct { double major, minor; int sturm; } torus; /* about the y axis */
     } u;
     int has_xform;    /* 0: identity */
     lz_xform xform;   /* object -> world */

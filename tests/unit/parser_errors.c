@@ -120,15 +120,15 @@ TEST(parser_error_unsupported)
     EXPECT_ERROR("camera { orthographic }", "t.pov:1:10: error: 'orthographic' is not supported by luz");
     EXPECT_ERROR("light_source { 0, 1 looks_like { sphere { 0, 1 } } }", "t.pov:1:21: error: 'looks_like' is not supported by luz");
     EXPECT_ERROR("global_settings { radiosity { } }", "t.pov:1:19: error: 'radiosity' is not supported by luz");
-    EXPECT_ERROR("torus { 1, 0.5 }", "t.pov:1:1: error: 'torus' is not supported by luz");
+    EXPECT_ERROR("ovus { 1, 0.5 }", "t.pov:1:1: error: 'ovus' is not supported by luz");
     EXPECT_ERROR("sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgbt 0.5 } } }",
                  "t.pov:1:53: error: layered textures");
 
     /* recoverable errors are all reported */
     pt_result r;
-    pt_parse(&r, "torus { 1, 0.5 }\nsphere { 0, 1 photons { target } }\nsphere { 0, 2 }\n");
+    pt_parse(&r, "ovus { 1, 0.5 }\nsphere { 0, 1 photons { target } }\nsphere { 0, 2 }\n");
     CHECK_EQ(r.st, LUZ_ERR_PARSE);
-    CHECK_CONTAINS(r.all, "t.pov:1:1: error: 'torus' is not supported by luz");
+    CHECK_CONTAINS(r.all, "t.pov:1:1: error: 'ovus' is not supported by luz");
     CHECK_CONTAINS(r.all, "t.pov:2:15: error: 'photons' is not supported by luz");
     pt_free(&r);
 }
@@ -152,7 +152,7 @@ TEST(parser_many_errors_stop)
 {
     char text[4000] = "";
     for (int i = 0; i < 40; i++)
-        strcat(text, "torus { 1, 0.5 }\n");
+        strcat(text, "ovus { 1, 0.5 }\n");
     pt_result r;
     pt_parse(&r, text);
     CHECK_EQ(r.st, LUZ_ERR_PARSE);

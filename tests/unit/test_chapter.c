@@ -19,6 +19,8 @@
 #include "trace/raytree.h"
 #include "trace/trace.h"
 #include "geom/chapter.h"
+#include "geom/geom.h"
+#include "geom/torus.h"
 #include <stdlib.h>
 
 #define S2 0.70710678118654752440 /* 1/sqrt 2 */
@@ -674,4 +676,106 @@ TEST(chapter_fs_matches_shade_highlight)
         CHECK_NEAR(lz_shade_chapter_highlight(&f, D, N, L, 1.7),
                    0.7 * lz_chapter_fs(f.specular_model, 9, v3_neg(D), N, L, 1.7), 1e-14);
     }
+}
+
+/* ---- torus ---- */
+
+static lz_object torus_obj(double R, double r)
+{
+    lz_object o;
+    memset(&o, 0, sizeof o);
+    o.shape = LZ_SHAPE_TORUS;
+    o.u.torus.major = R;
+    o.u.torus.minor = r;
+    o.xform = lz_xform_identity();
+    return o;
+}
+
+TEST(chapter_cubic_roots)
+{
+    double s[3];
+    CHECK_EQ(lz_cubic_real_roots(1, -6, 11, -6, s), 3); /* (s-1)(s-2)(s-3) */
+    double lo = fmin(s[0], fmin(s[1], s[2])), hi = fmax(s[0], fmax(s[1], s[2]));
+    CHECK_NEAR(lo, 1, 1e-12);
+    CHECK_NEAR(hi, 3, 1e-12);
+    CHECK_NEAR(s[0] + s[1] + s[2], 6, 1e-12);
+    CHECK_EQ(lz_cubic_real_roots(1, 0, 1, -2, s), 1); /* s^3 + s - 2: only s = 1 */
+    CHECK_NEAR(s[0], 1, 1e-12);
+    CHECK_EQ(lz_cubic_real_roots(0, 1, -3, 2, s), 2); /* a quadratic: 1 and 2 */
+}
+
+TEST(chapter_torus_roots)
+{
+    lz_object o = torus_obj(2, 0.5);
+    lz_ray r;
+    r.o = v3(-5, 0, 0);
+    r.d = v3(1, 0, 0);
+    /* through both tubes along x: x = -2.5, -1.5, 1.5, 2.5 */
+    lz_crossing c[4];
+    CHECK_EQ(lz_geom_crossings(&o, &r, 0, HUGE_VAL, c, 4), 4);
+    CHECK_NEAR(c[0].hit.t, 2.5, 1e-12);
+    CHECK_NEAR(c[1].hit.t, 3.5, 1e-12);
+    CHECK_NEAR(c[2].hit.t, 6.5, 1e-12);
+    CHECK_NEAR(c[3].hit.t, 7.5, 1e-12);
+    /* down the hole: nothing; down through the tube at x = 2: y = 0.5 and -0.5 */
+    r.o = v3(0, 5, 0);
+    r.d = v3(0, -1, 0);
+    lz_hit h;
+    CHECK_EQ(lz_geom_intersect(&o, &r, 0, HUGE_VAL, &h), 0);
+    r.o = v3(2, 5, 0);
+    CHECK_EQ(lz_geom_intersect(&o, &r, 0, HUGE_VAL, &h), 1);
+    CHECK_NEAR(h.t, 4.5, 1e-12);
+    lz_vec3 ng, ns;
+    lz_geom_normal(&h, &r, &ng, &ns);
+    CHECK_NEAR(ng.y, 1, 1e-12);
+    /* a far-away origin (the solver works near the torus) and a scaled direction */
+    r.o = v3(-1e5, 0, 0);
+    r.d = v3(2, 0, 0);
+    CHECK_EQ(lz_geom_intersect(&o, &r, 0, HUGE_VAL, &h), 1);
+    CHECK_NEAR(h.t, (1e5 - 2.5) / 2, 1e-8);
+    /* grazing the outer equator from above misses; just inside hits twice */
+    r.o = v3(-5, 0.49, 0);
+    r.d = v3(1, 0, 0);
+    CHECK_EQ(lz_geom_crossings(&o, &r, 0, HUGE_VAL, c, 4), 4);
+    r.o = v3(-5, 0.51, 0);
+    CHECK_EQ(lz_geom_crossings(&o, &r, 0, HUGE_VAL, c, 4), 0);
+}
+
+TEST(chapter_torus_normal_inside_bounds)
+{
+    lz_object o = torus_obj(2, 0.5);
+    lz_ray r;
+    r.o = v3(5, 0, 0);
+    r.d = v3(-1, 0, 0);
+    lz_hit h;
+    CHECK_EQ(lz_geom_intersect(&o, &r, 0, HUGE_VAL, &h), 1);
+    CHECK_NEAR(h.t, 2.5, 1e-12);
+    lz_vec3 ng, ns;
+    lz_geom_normal(&h, &r, &ng, &ns);
+    CHECK_NEAR(ng.x, 1, 1e-12); /* P - M = (2.5,0,0) - (2,0,0) */
+    CHECK_EQ(lz_geom_inside(&o, v3(2, 0, 0)), 1);
+    CHECK_EQ(lz_geom_inside(&o, v3(0, 0, 2.5)), 1); /* on the surface counts (<=) */
+    CHECK_EQ(lz_geom_inside(&o, v3(0, 0, 0)), 0);
+    o.flags |= LZ_OBJ_INVERSE;
+    CHECK_EQ(lz_geom_inside(&o, v3(0, 0, 0)), 1);
+    lz_bbox b = lz_geom_bounds(&o);
+    CHECK_NEAR(b.lo.x, -2.5, 0);
+    CHECK_NEAR(b.hi.y, 0.5, 0);
+    CHECK_NEAR(b.hi.z, 2.5, 0);
+}
+
+TEST(chapter_parse_torus)
+{
+    pt_result r;
+    pt_parse(&r, "torus { 2, 0.5 sturm rotate 90 * x pigment { rgb 1 } }\n");
+    PT_OK(&r);
+    CHECK_EQ(r.s->objects[0]->shape, LZ_SHAPE_TORUS);
+    CHECK_NEAR(r.s->objects[0]->u.torus.major, 2, 0);
+    CHECK_NEAR(r.s->objects[0]->u.torus.minor, 0.5, 0);
+    CHECK_EQ(r.s->objects[0]->has_xform, 1);
+    pt_free(&r);
+    pt_parse(&r, "torus { 1, 0 }\n");
+    CHECK(r.st != LUZ_OK);
+    CHECK_CONTAINS(r.first, "torus radii must be positive");
+    pt_free(&r);
 }
