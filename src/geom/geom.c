@@ -12,6 +12,7 @@
  */
 #include "geom/shapes.h"
 #include "geom/torus.h" /* chapter branch (issue 5) */
+#include "geom/iso.h"   /* chapter branch (issue 5) */
 
 /* The analytic shapes' roots; returns 0 for the shapes that are not analytic. */
 static int roots_of(const lz_object *o, const lz_ray *r, lz_roots *rt)
@@ -24,6 +25,7 @@ static int roots_of(const lz_object *o, const lz_ray *r, lz_roots *rt)
     case LZ_SHAPE_CONE: lz_cone_roots(o, r, rt); return 1;
     case LZ_SHAPE_DISC: lz_disc_roots(o, r, rt); return 1;
     case LZ_SHAPE_TORUS: lz_torus_roots(o, r, rt); return 1;
+    case LZ_SHAPE_ISOSURFACE: lz_iso_roots(o, r, rt); return 1;
     default: rt->n = 0; return 0;
     }
 }
@@ -39,6 +41,7 @@ lz_bbox lz_geom_bounds(const lz_object *o)
     case LZ_SHAPE_TRIANGLE: return lz_triangle_bounds(o);
     case LZ_SHAPE_MESH: return lz_mesh_object_bounds(o);
     case LZ_SHAPE_TORUS: return lz_torus_bounds(o);
+    case LZ_SHAPE_ISOSURFACE: return lz_iso_bounds(o);
     case LZ_SHAPE_PLANE:
     default: return lz_bbox_unbounded();
     }
@@ -124,6 +127,7 @@ void lz_geom_normal(const lz_hit *hit, const lz_ray *r, lz_vec3 *geometric, lz_v
     case LZ_SHAPE_CONE: n = lz_cone_normal(o, hit->prim, p); break;
     case LZ_SHAPE_DISC: n = lz_disc_normal(o); break;
     case LZ_SHAPE_TORUS: n = lz_torus_normal(o, p); break;
+    case LZ_SHAPE_ISOSURFACE: n = lz_iso_normal(o, hit->prim, p); break;
     case LZ_SHAPE_TRIANGLE: lz_triangle_normal(hit, geometric, shading); return;
     case LZ_SHAPE_MESH: lz_mesh_object_normal(hit, p, geometric, shading); return;
     default: n = v3(0, 1, 0); break;
@@ -142,6 +146,7 @@ int lz_geom_inside(const lz_object *o, lz_vec3 p)
     case LZ_SHAPE_DISC: return lz_disc_inside(o, p);
     case LZ_SHAPE_MESH: return lz_mesh_object_inside(o, p);
     case LZ_SHAPE_TORUS: return lz_torus_inside(o, p);
+    case LZ_SHAPE_ISOSURFACE: return lz_iso_inside(o, p);
     case LZ_SHAPE_TRIANGLE: /* no inside, inverse or not (Triangle::Inside) */
     default: return 0;
     }

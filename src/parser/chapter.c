@@ -12,23 +12,16 @@
 #include <string.h>
 
 #include "geom/chapter.h"
+#include "geom/iso.h"
+#include <stdlib.h>
 #include "shade/chapter.h"
 
 /* The text of a token, keyword or identifier (phong, on, off are POV-Ray keywords). */
 static int tok_is(const pz_tok *t, const char *word)
 {
-    const char *s;
-    int len;
-    if (t->type == TK_IDENT) {
-        s = t->s;
-        len = t->len;
-    } else if (t->type == TK_KW) {
-        s = pz_kw_name(t->kw);
-        len = (int)strlen(s);
-    } else {
+    if (t->type != TK_IDENT && t->type != TK_KW)
         return 0;
-    }
-    return len == (int)strlen(word) && memcmp(s, word, (size_t)len) == 0;
+    return t->len == (int)strlen(word) && memcmp(t->s, word, (size_t)t->len) == 0;
 }
 
 static double opt_float(pz *P, double dflt) { return pz_starts_float(P) ? pz_float(P) : dflt; }
@@ -267,4 +260,394 @@ int pz_chapter_torus_params(pz *P, pz_obj *ob)
         o->u.torus.sturm = 1;
     /* POV-Ray keeps the torus in its own space: an identity transform is still one. */
     return 1;
+}
+
+/* ---- functions and isosurfaces ---- */
+
+typedef struct fn_build {
+    pz *P;
+    lz_fn *f;
+    int sp, maxsp;
+    const char *param[3];
+    int paramlen[3];
+} fn_build;
+
+static void *grow_arr(pz *P, void *p, int *cap, int need, size_t elem)
+{
+    if (need <= *cap)
+        return p;
+    int nc = *cap ? *cap * 2 : 32;
+    while (nc < need)
+        nc *= 2;
+    void *q = lz_scene_alloc(P->scene, (size_t)nc * elem);
+    if (!q)
+        pz_fatal_at(P, NULL, "out of memory for a function");
+    if (p)
+        memcpy(q, p, (size_t)*cap * elem); /* the old block stays in the scene pool */
+    *cap = nc;
+    return q;
+}
+
+static void emit(fn_build *b, int op, int arg, int pops, int pushes)
+{
+    lz_fn *f = b->f;
+    if (f->n == f->cap) {
+        int cap = f->cap;
+        f->op = grow_arr(b->P, f->op, &cap, f->n + 1, sizeof(int));
+        cap = f->cap;
+        f->arg = grow_arr(b->P, f->arg, &cap, f->n + 1, sizeof(int));
+        f->cap = cap;
+    }
+    f->op[f->n] = op;
+    f->arg[f->n] = arg;
+    f->n++;
+    b->sp += pushes - pops;
+    if (b->sp > b->maxsp)
+        b->maxsp = b->sp;
+}
+
+static void emit_const(fn_build *b, double v)
+{
+    lz_fn *f = b->f;
+    f->k = grow_arr(b->P, f->k, &f->capk, f->nk + 1, sizeof(double));
+    f->k[f->nk] = v;
+    emit(b, LZ_FN_CONST, f->nk++, 0, 1);
+}
+
+static void fn_expr(fn_build *b);
+
+typedef struct fn_name { const char *name; int op, nargs; } fn_name;
+static const fn_name fn_names[] = {
+    { "sin", LZ_FN_SIN, 1 }, { "cos", LZ_FN_COS, 1 }, { "tan", LZ_FN_TAN, 1 },
+    { "asin", LZ_FN_ASIN, 1 }, { "acos", LZ_FN_ACOS, 1 }, { "atan", LZ_FN_ATAN, 1 },
+    { "sinh", LZ_FN_SINH, 1 }, { "cosh", LZ_FN_COSH, 1 }, { "tanh", LZ_FN_TANH, 1 },
+    { "asinh", LZ_FN_ASINH, 1 }, { "acosh", LZ_FN_ACOSH, 1 }, { "atanh", LZ_FN_ATANH, 1 },
+    { "sqrt", LZ_FN_SQRT, 1 }, { "exp", LZ_FN_EXP, 1 }, { "ln", LZ_FN_LN, 1 },
+    { "log", LZ_FN_LOG, 1 }, { "abs", LZ_FN_ABS, 1 }, { "floor", LZ_FN_FLOOR, 1 },
+    { "ceil", LZ_FN_CEIL, 1 }, { "int", LZ_FN_INT, 1 }, { "degrees", LZ_FN_DEGREES, 1 },
+    { "radians", LZ_FN_RADIANS, 1 }, { "atan2", LZ_FN_ATAN2, 2 }, { "pow", LZ_FN_POW, 2 },
+    { "mod", LZ_FN_MOD, 2 }, { "div", LZ_FN_DIV_INT, 2 }, { "min", LZ_FN_MIN, -1 },
+    { "max", LZ_FN_MAX, -1 }, { "select", LZ_FN_SELECT3, -2 },
+};
+
+/* ( arg, arg ... ): returns the count. */
+static int fn_args(fn_build *b, const pz_tok *name)
+{
+    pz_expect(b->P, '(', "after the function name");
+    int n = 0;
+    if (!pz_accept(b->P, ')')) {
+        do {
+            fn_expr(b);
+            n++;
+        } while (pz_accept(b->P, ','));
+        pz_tok t = *pz_next(b->P);
+        if (t.type != ')')
+            pz_fatal_at(b->P, &t, "expected ')' closing the arguments of '%.*s'", name->len,
+                        name->s);
+    }
+    return n;
+}
+
+static void fn_primary(fn_build *b)
+{
+    pz *P = b->P;
+    pz_tok t = *pz_next(P);
+    if (t.type == TK_NUM) {
+        emit_const(b, t.num);
+        return;
+    }
+    if (t.type == '(') {
+        fn_expr(b);
+        pz_tok c = *pz_next(P);
+        if (c.type != ')')
+            pz_fatal_at(P, &c, "expected ')' in the function");
+        return;
+    }
+    if (t.type == TK_IDENT || t.type == TK_KW) {
+        for (int i = 0; i < 3; i++)
+            if (b->param[i] && t.len == b->paramlen[i] && memcmp(t.s, b->param[i], (size_t)t.len) == 0) {
+                emit(b, LZ_FN_VAR, i, 0, 1);
+                return;
+            }
+        if (tok_is(&t, "pi")) {
+            emit_const(b, 3.14159265358979323846);
+            return;
+        }
+        for (size_t i = 0; i < sizeof fn_names / sizeof fn_names[0]; i++) {
+            if (!tok_is(&t, fn_names[i].name))
+                continue;
+            int n = fn_args(b, &t), want = fn_names[i].nargs;
+            if (want == -1) { /* min, max: two or more */
+                if (n < 2)
+                    pz_fatal_at(P, &t, "'%s' needs at least two arguments", fn_names[i].name);
+                for (int k = 1; k < n; k++)
+                    emit(b, fn_names[i].op, 0, 2, 1);
+            } else if (want == -2) { /* select: 3 or 4 */
+                if (n != 3 && n != 4)
+                    pz_fatal_at(P, &t, "'select' needs 3 or 4 arguments");
+                emit(b, n == 3 ? LZ_FN_SELECT3 : LZ_FN_SELECT4, 0, n, 1);
+            } else {
+                if (n != want)
+                    pz_fatal_at(P, &t, "'%s' needs %d argument%s", fn_names[i].name, want,
+                                want > 1 ? "s" : "");
+                emit(b, fn_names[i].op, 0, want, 1);
+            }
+            return;
+        }
+        if (t.type == TK_IDENT) {
+            pz_sym *s = pz_lookup(P, t.s, t.len);
+            if (s && s->val.type == PV_NUM && s->val.n == 1) {
+                emit_const(b, s->val.v[0]);
+                return;
+            }
+            if (s && s->val.type == PV_FUNCTION) {
+                int n = fn_args(b, &t);
+                for (; n < 3; n++)
+                    emit_const(b, 0.0); /* missing arguments are 0 */
+                if (n > 3)
+                    pz_fatal_at(P, &t, "luz's functions take at most 3 arguments");
+                lz_fn *f = b->f;
+                f->calls = grow_arr(P, (void *)f->calls, &f->capcalls, f->ncalls + 1,
+                                    sizeof(const lz_fn *));
+                f->calls[f->ncalls] = s->val.ptr;
+                emit(b, LZ_FN_CALL, f->ncalls++, 3, 1);
+                return;
+            }
+        }
+    }
+    char buf[64];
+    pz_fatal_at(P, &t, "unexpected %s in a function", pz_tok_desc(P, &t, buf, sizeof buf));
+}
+
+static void fn_unary(fn_build *b)
+{
+    if (pz_accept(b->P, '-')) {
+        fn_unary(b);
+        emit(b, LZ_FN_NEG, 0, 1, 1);
+    } else if (pz_accept(b->P, '+')) {
+        fn_unary(b);
+    } else if (pz_accept(b->P, '!')) {
+        fn_unary(b);
+        emit(b, LZ_FN_NOT, 0, 1, 1);
+    } else {
+        fn_primary(b);
+    }
+}
+
+static void fn_power(fn_build *b)
+{
+    fn_unary(b);
+    while (pz_accept(b->P, '^')) {
+        fn_unary(b);
+        emit(b, LZ_FN_POW, 0, 2, 1);
+    }
+}
+
+static void fn_term(fn_build *b)
+{
+    fn_power(b);
+    for (;;) {
+        if (pz_accept(b->P, '*')) {
+            fn_power(b);
+            emit(b, LZ_FN_MUL, 0, 2, 1);
+        } else if (pz_accept(b->P, '/')) {
+            fn_power(b);
+            emit(b, LZ_FN_DIV, 0, 2, 1);
+        } else {
+            return;
+        }
+    }
+}
+
+static void fn_sum(fn_build *b)
+{
+    fn_term(b);
+    for (;;) {
+        if (pz_accept(b->P, '+')) {
+            fn_term(b);
+            emit(b, LZ_FN_ADD, 0, 2, 1);
+        } else if (pz_accept(b->P, '-')) {
+            fn_term(b);
+            emit(b, LZ_FN_SUB, 0, 2, 1);
+        } else {
+            return;
+        }
+    }
+}
+
+static void fn_compare(fn_build *b)
+{
+    fn_sum(b);
+    for (;;) {
+        int op;
+        const pz_tok *t = pz_peek(b->P);
+        switch (t->type) {
+        case '<': op = LZ_FN_LT; break;
+        case '>': op = LZ_FN_GT; break;
+        case '=': op = LZ_FN_EQ; break;
+        case TK_LE: op = LZ_FN_LE; break;
+        case TK_GE: op = LZ_FN_GE; break;
+        case TK_NE: op = LZ_FN_NE; break;
+        default: return;
+        }
+        pz_next(b->P);
+        fn_sum(b);
+        emit(b, op, 0, 2, 1);
+    }
+}
+
+static void fn_logic(fn_build *b)
+{
+    fn_compare(b);
+    for (;;) {
+        if (pz_accept(b->P, '&')) {
+            fn_compare(b);
+            emit(b, LZ_FN_AND, 0, 2, 1);
+        } else if (pz_accept(b->P, '|')) {
+            fn_compare(b);
+            emit(b, LZ_FN_OR, 0, 2, 1);
+        } else {
+            return;
+        }
+    }
+}
+
+static void fn_expr(fn_build *b)
+{
+    if (++b->P->depth > 200)
+        pz_fatal_at(b->P, pz_peek(b->P), "function nested too deeply");
+    fn_logic(b);
+    if (pz_accept(b->P, '?')) {
+        fn_expr(b);
+        pz_expect(b->P, ':', "in c ? a : b");
+        fn_expr(b);
+        emit(b, LZ_FN_COND, 0, 3, 1);
+    }
+    b->P->depth--;
+}
+
+int pz_chapter_function_start(const pz_tok *t) { return tok_is(t, "function"); }
+
+const lz_fn *pz_chapter_function(pz *P)
+{
+    fn_build b;
+    memset(&b, 0, sizeof b);
+    b.P = P;
+    b.f = lz_scene_alloc(P->scene, sizeof *b.f);
+    if (!b.f)
+        pz_fatal_at(P, NULL, "out of memory for a function");
+    static const char *const xyz[3] = { "x", "y", "z" };
+    if (pz_accept(P, '(')) {
+        int n = 0;
+        do {
+            pz_tok t = *pz_next(P);
+            if ((t.type != TK_IDENT && t.type != TK_KW) || n == 3)
+                pz_fatal_at(P, &t, "expected up to three parameter names");
+            b.param[n] = pz_strndup(P, t.s, (size_t)t.len);
+            b.paramlen[n++] = t.len;
+        } while (pz_accept(P, ','));
+        pz_expect(P, ')', "after the function's parameters");
+    } else {
+        for (int i = 0; i < 3; i++) {
+            b.param[i] = xyz[i];
+            b.paramlen[i] = 1;
+        }
+    }
+    pz_tok open = *pz_expect(P, '{', "after 'function'");
+    fn_expr(&b);
+    pz_close(P, &open, "function");
+    if (b.maxsp > LZ_FN_STACK)
+        pz_fatal_at(P, &open, "function too deeply nested for luz (stack of %d)", LZ_FN_STACK);
+    b.f->depth = b.maxsp;
+    return b.f;
+}
+
+/* contained_by { box { a, b } | sphere { c, r } } */
+static void contained_by(pz *P, lz_iso *iso)
+{
+    pz_tok open = *pz_expect(P, '{', "after 'contained_by'");
+    pz_tok k = *pz_next(P);
+    pz_tok o2 = *pz_expect(P, '{', "after the container shape");
+    if (k.type == TK_KW && k.kw == KW_box) {
+        lz_vec3 a = pz_vector(P);
+        pz_accept(P, ',');
+        lz_vec3 c = pz_vector(P);
+        iso->container = 0;
+        iso->lo = v3_min(a, c);
+        iso->hi = v3_max(a, c);
+    } else if (k.type == TK_KW && k.kw == KW_sphere) {
+        iso->container = 1;
+        iso->centre = pz_vector(P);
+        pz_accept(P, ',');
+        iso->radius = fabs(pz_float(P));
+    } else {
+        pz_fatal_at(P, &k, "contained_by takes a box or a sphere");
+    }
+    pz_close(P, &o2, "container");
+    pz_close(P, &open, "contained_by");
+}
+
+pz_obj *pz_chapter_parse_isosurface(pz *P, const pz_tok *kw)
+{
+    pz_tok open = *pz_expect(P, '{', "after 'isosurface'");
+    pz_obj *ob = pz_new_obj(P, PO_SHAPE, kw);
+    lz_iso *iso = lz_scene_alloc(P->scene, sizeof *iso);
+    if (!iso)
+        pz_fatal_at(P, kw, "out of memory");
+    /* POV-Ray's defaults: box { -1, 1 }, threshold 0, accuracy 0.001, max_gradient 1.1 */
+    iso->lo = v3(-1, -1, -1);
+    iso->hi = v3(1, 1, 1);
+    iso->accuracy = 0.001;
+    iso->max_gradient = 1.1;
+    ob->o.shape = LZ_SHAPE_ISOSURFACE;
+    ob->o.u.iso.iso = iso;
+    for (;;) {
+        pz_tok t = *pz_peek(P);
+        if (tok_is(&t, "function")) {
+            pz_next(P);
+            if (pz_peek(P)->type == '{') {
+                iso->fn = pz_chapter_function(P);
+            } else {
+                /* function { F } written as a declared function's name inside braces is handled
+                 * by the expression compiler; a bare name is an error as in POV-Ray */
+                pz_fatal_at(P, &t, "expected '{' after 'function'");
+            }
+        } else if (tok_is(&t, "contained_by")) {
+            pz_next(P);
+            contained_by(P, iso);
+        } else if (tok_is(&t, "threshold")) {
+            pz_next(P);
+            iso->threshold = pz_float(P);
+        } else if (tok_is(&t, "accuracy")) {
+            pz_next(P);
+            pz_tok at = *pz_peek(P);
+            iso->accuracy = pz_float(P);
+            if (!(iso->accuracy > 0.0))
+                pz_fatal_at(P, &at, "accuracy must be positive");
+        } else if (tok_is(&t, "max_gradient")) {
+            pz_next(P);
+            pz_tok at = *pz_peek(P);
+            iso->max_gradient = pz_float(P);
+            if (!(iso->max_gradient > 0.0))
+                pz_fatal_at(P, &at, "max_gradient must be positive");
+        } else if (t.type == TK_KW && t.kw == KW_open) {
+            pz_next(P);
+            iso->open = 1;
+        } else if (tok_is(&t, "evaluate") || tok_is(&t, "max_trace")) {
+            pz_next(P); /* POV-Ray's adaptive-gradient and root-count hints: not used */
+            pz_warn_at(P, &t, LUZ_SEVERITY_WARNING, "'%.*s' is ignored by luz", t.len, t.s);
+            pz_float(P);
+            while (pz_accept(P, ','))
+                pz_float(P);
+        } else if (tok_is(&t, "all_intersections")) {
+            pz_next(P);
+        } else {
+            break;
+        }
+    }
+    if (!iso->fn)
+        pz_fatal_at(P, kw, "isosurface needs a function { ... }");
+    pz_object_mods(P, ob);
+    pz_close(P, &open, "isosurface");
+    return ob;
 }

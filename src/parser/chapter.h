@@ -54,4 +54,11 @@ void pz_chapter_mesh_done(pz *P, pz_obj *ob, const pz_tok *kw);
 /* torus { R, r [sturm] ... }: the parameters after the '{' (the torus is luz's, issue 5). */
 int pz_chapter_torus_params(pz *P, pz_obj *ob);
 
+/* isosurface { function { ... } contained_by { box | sphere } threshold accuracy max_gradient open }. */
+pz_obj *pz_chapter_parse_isosurface(pz *P, const pz_tok *kw);
+/* 1 if t is the word `function` (a POV-Ray keyword luz leaves to this file). */
+int pz_chapter_function_start(const pz_tok *t);
+/* After `function`: [ (a, b, c) ] { expression }: compiled, stored in the scene. */
+const struct lz_fn *pz_chapter_function(pz *P);
+
 #endif

@@ -30,7 +30,7 @@ static const char *const unsupported[] = {
     "form", "fresnel_dummy", "function", "gamma", "gather", "gif", "global_lights",
     "gradient", "granite", "gray_threshold", "height_field", "hexagon", "hypercomplex",
     "iff", "image_map", "image_pattern", "importance", "inside", "interior_texture",
-    "interpolate", "intersection", "intervals", "irid", "isosurface", "jpeg", "julia",
+    "interpolate", "intersection", "intervals", "irid", "jpeg", "julia",
     "julia_fractal", "lambda", "lathe", "leopard", "linear_spline", "linear_sweep",
     "load_file", "looks_like", "low_error_factor", "magnet", "major_radius", "mandel",
     "map_type", "marble", "material_map", "max_extent", "max_gradient", "max_iteration",

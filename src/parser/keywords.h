@@ -36,7 +36,7 @@
     X(union) X(up) X(uv_indices) X(uv_vectors) X(v) X(val) X(vaxis_rotate) X(vcross) X(vdot) \
     X(version) X(vertex_vectors) X(vlength) X(vnormalize) X(vrotate) X(vstr) X(warning) \
     X(while) X(x) X(y) X(yes) X(z) X(break) X(seed) X(rand) X(deprecated) X(once) \
-    X(torus) X(default)
+    X(torus) X(isosurface) X(default)
 
 #define PZ_KW_ENUM(n) KW_##n,
 enum { KW_NONE = 0, PZ_KEYWORDS(PZ_KW_ENUM) KW_UNSUPPORTED, KW_COUNT };

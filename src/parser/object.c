@@ -24,7 +24,7 @@ int pz_is_object_kw(int kw)
     case KW_sphere: case KW_plane: case KW_box: case KW_cylinder: case KW_cone: case KW_disc:
     case KW_triangle: case KW_smooth_triangle: case KW_mesh: case KW_mesh2: case KW_union:
     case KW_object: case KW_light_source:
-    case KW_torus: /* chapter branch (issue 5) */
+    case KW_torus: case KW_isosurface: /* chapter branch (issue 5) */
         return 1;
     default: return 0;
     }
@@ -519,6 +519,7 @@ pz_obj *pz_parse_object(pz *P, const pz_tok *kw)
     case KW_light_source: ob = pz_parse_light(P, kw); break;
     case KW_object: ob = parse_object_ref(P, kw); break;
     case KW_union: ob = parse_union(P, kw); break;
+    case KW_isosurface: ob = pz_chapter_parse_isosurface(P, kw); break; /* chapter hook */
     case KW_mesh:
     case KW_mesh2: {
         pz_tok open = *pz_expect(P, '{', "after 'mesh'");

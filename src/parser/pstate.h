@@ -68,7 +68,8 @@ typedef enum pz_vtype {
     PV_CAMERA,
     PV_TRANSFORM,
     PV_ARRAY,
-    PV_MACRO
+    PV_MACRO,
+    PV_FUNCTION   /* chapter branch (issue 5): ptr is a const lz_fn * (geom/iso.h) */
 } pz_vtype;
 
 typedef struct pz_value {

@@ -394,7 +394,8 @@ void pz_scan(pz *P, pz_tok *t)
         f->p = p + 2;
         return;
     }
-    if (strchr("{}()[]<>,;.+-*/!=?:&|", c) && c) {
+    /* ^: the power operator of functions (chapter branch, isosurface) */
+    if (strchr("{}()[]<>,;.+-*/!=?:&|^", c) && c) {
         t->type = c;
         return;
     }

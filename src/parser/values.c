@@ -6,6 +6,7 @@
  * The first token decides the type, as in POV-Ray's Parse_RValue.
  */
 #include "parser/pstate.h"
+#include "parser/chapter.h" /* luz-only chapter hooks (issue 5) */
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -320,6 +321,11 @@ pz_value pz_rvalue(pz *P)
     }
     if (starts_string(P))
         return boxed(PV_STRING, pz_string(P));
+    if (pz_chapter_function_start(t)) { /* chapter hook (issue 5): #declare F = function {...} */
+        pz_next(P);
+        const void *fn = pz_chapter_function(P);
+        return boxed(PV_FUNCTION, (void *)fn);
+    }
     if (t->type == TK_KW) {
         pz_tok kw = *t;
         if (pz_is_object_kw(kw.kw)) {

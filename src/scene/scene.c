@@ -216,3 +216,12 @@ int lz_scene_add_light(lz_scene *s, const lz_light *l)
     s->lights[s->nlights] = *l;
     return (int)s->nlights++;
 }
+
+/* chapter branch (issue 5): plain storage owned by the scene, for isosurface functions. */
+void *lz_scene_alloc(lz_scene *s, size_t size)
+{
+    void *p = pool_alloc(s->pool, size ? size : 1);
+    if (p)
+        memset(p, 0, size);
+    return p;
+}

@@ -118,6 +118,7 @@ typedef enum lz_shape {
     LZ_SHAPE_TRIANGLE,        /* also smooth_triangle (has_normals) */
     LZ_SHAPE_MESH,            /* an instance of a shared lz_mesh */
     LZ_SHAPE_TORUS,           /* chapter branch (issue 5): geom/torus.c */
+    LZ_SHAPE_ISOSURFACE,      /* chapter branch (issue 5): geom/iso.c */
     LZ_SHAPE_COUNT
 } lz_shape;
 
@@ -154,6 +155,7 @@ typedef struct lz_object {
         } tri;
         struct { lz_mesh *mesh; int has_inside; lz_vec3 inside_vector; } mesh;
         struct { double major, minor; int sturm; } torus; /* about the y axis */
+        struct { const struct lz_iso *iso; } iso; /* owned by the scene (lz_scene_alloc) */
     } u;
     int has_xform;    /* 0: identity */
     lz_xform xform;   /* object -> world */
@@ -258,6 +260,8 @@ lz_texture *lz_scene_new_texture(lz_scene *s);  /* default texture: black pigmen
 lz_interior *lz_scene_new_interior(lz_scene *s);
 lz_mesh *lz_scene_new_mesh(lz_scene *s);        /* zeroed; arrays allocated by the caller with malloc, owned by the scene afterwards */
 const char *lz_scene_intern(lz_scene *s, const char *str);
+/* Zeroed storage owned by the scene, freed with it (chapter branch: isosurface data). */
+void *lz_scene_alloc(lz_scene *s, size_t size);
 /* Adds an object (copied); returns its id or -1 on out of memory. */
 int lz_scene_add_object(lz_scene *s, const lz_object *o);
 int lz_scene_add_light(lz_scene *s, const lz_light *l);

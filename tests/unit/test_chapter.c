@@ -21,6 +21,7 @@
 #include "geom/chapter.h"
 #include "geom/geom.h"
 #include "geom/torus.h"
+#include "geom/iso.h"
 #include <stdlib.h>
 
 #define S2 0.70710678118654752440 /* 1/sqrt 2 */
@@ -777,5 +778,120 @@ TEST(chapter_parse_torus)
     pt_parse(&r, "torus { 1, 0 }\n");
     CHECK(r.st != LUZ_OK);
     CHECK_CONTAINS(r.first, "torus radii must be positive");
+    pt_free(&r);
+}
+
+/* ---- isosurface and its function language ---- */
+
+static const lz_iso *iso_of(pt_result *r, size_t i)
+{
+    if (i >= r->s->nobjects || r->s->objects[i]->shape != LZ_SHAPE_ISOSURFACE)
+        return NULL;
+    return r->s->objects[i]->u.iso.iso;
+}
+
+TEST(chapter_function_language)
+{
+    pt_result r;
+    pt_parse(&r, "#declare K = 3;\n"
+                 "#declare F = function { x * y + K }\n"
+                 "#declare G = function(a, b, c) { a - b * c }\n"
+                 "isosurface { function { 2 ^ 3 - -x + max(y, z, 1) + (x < y) + (y = 2 ? 10 : 20)"
+                 " + select(x - 1, 100, 200, 300) + F(x, y, z) + G(y, z, 2) + abs(-2) * pi / pi"
+                 " + atan2(1, 1) * 4 / pi + mod(7, 4) + floor(-1.5) + sqrt(16) } }\n");
+    PT_OK(&r);
+    const lz_iso *iso = iso_of(&r, 0);
+    CHECK(iso != NULL);
+    if (!iso) {
+        pt_free(&r);
+        return;
+    }
+    /* at (1, 2, 3): 8 + 1 + max(2,3,1)=3 + (1<2)=1 + (2=2)->10 + select(0,..)->200 (=0 case)
+     * + F = 1*2+3 = 5 + G(2, 3, 2) = 2 - 6 = -4 + 2 + 1 + mod 3 + floor -2 + 4 */
+    double want = 8 + 1 + 3 + 1 + 10 + 200 + 5 - 4 + 2 + 1 + 3 - 2 + 4;
+    CHECK_NEAR(lz_fn_eval(iso->fn, 1, 2, 3), want, 1e-12);
+    /* defaults as POV-Ray's: box -1..1, threshold 0, accuracy 0.001, max_gradient 1.1 */
+    CHECK_NEAR(iso->lo.x, -1, 0);
+    CHECK_NEAR(iso->hi.z, 1, 0);
+    CHECK_NEAR(iso->accuracy, 0.001, 0);
+    CHECK_NEAR(iso->max_gradient, 1.1, 0);
+    pt_free(&r);
+    pt_parse(&r, "isosurface { function { x + foo } }\n");
+    CHECK(r.st != LUZ_OK);
+    CHECK_CONTAINS(r.first, "t.pov:1:29: error: unexpected");
+    pt_free(&r);
+    pt_parse(&r, "isosurface { function { sin(x, y) } }\n");
+    CHECK(r.st != LUZ_OK);
+    CHECK_CONTAINS(r.first, "'sin' needs 1 argument");
+    pt_free(&r);
+}
+
+TEST(chapter_isosurface_sphere)
+{
+    pt_result r;
+    pt_parse(&r, "isosurface { function { sqrt(x*x + y*y + z*z) - 1 } threshold 0\n"
+                 "  contained_by { box { -2, 2 } } accuracy 0.0001 max_gradient 1.01\n"
+                 "  translate <0, 0, 5> }\n");
+    PT_OK(&r);
+    CHECK(lz_scene_commit(r.s, 1));
+    const lz_object *o = r.s->objects[0];
+    lz_ray ray;
+    ray.o = v3(0, 0, 0);
+    ray.d = v3(0, 0, 1);
+    lz_hit h;
+    CHECK_EQ(lz_geom_intersect(o, &ray, 1e-6, HUGE_VAL, &h), 1);
+    CHECK_NEAR(h.t, 4.0, 1e-9); /* the unit sphere around z = 5 */
+    lz_vec3 ng, ns;
+    lz_geom_normal(&h, &ray, &ng, &ns);
+    CHECK_NEAR(ng.z, -1, 1e-3); /* forward differences over `accuracy` */
+    lz_crossing c[4];
+    CHECK_EQ(lz_geom_crossings(o, &ray, 1e-6, HUGE_VAL, c, 4), 2);
+    CHECK_NEAR(c[1].hit.t, 6.0, 1e-9);
+    CHECK_EQ(lz_geom_inside(o, v3(0, 0.5, 5)), 1);
+    CHECK_EQ(lz_geom_inside(o, v3(0, 1.5, 5)), 0);
+    /* a ray from the sphere's centre finds the surface once, at 1 */
+    ray.o = v3(0, 0, 5);
+    ray.d = v3(1, 0, 0);
+    CHECK_EQ(lz_geom_intersect(o, &ray, 1e-6, HUGE_VAL, &h), 1);
+    CHECK_NEAR(h.t, 1.0, 1e-9);
+    pt_free(&r);
+}
+
+TEST(chapter_isosurface_thin_and_closed)
+{
+    /* A shell 0.004 thick (|r - 0.8| < 0.002) with accuracy 0.01: the Lipschitz search
+     * with the honest gradient 1 still finds it; a gradient claimed too small (0.01) lets
+     * the search skip it. */
+    lz_iso iso;
+    memset(&iso, 0, sizeof iso);
+    pt_result r;
+    pt_parse(&r, "#declare S = function { abs(sqrt(x*x + y*y + z*z) - 0.8) - 0.002 }\n"
+                 "isosurface { function { S(x, y, z) } }\n");
+    PT_OK(&r);
+    iso = *iso_of(&r, 0);
+    iso.accuracy = 0.01;
+    iso.max_gradient = 1.0;
+    double z[3];
+    int n = lz_iso_search(&iso, v3(0, 0, -2), v3(0, 0, 1), 0, 4, z, 3);
+    CHECK(n >= 1);
+    CHECK_NEAR(z[0], 1.2 - 0.002, 1e-9);
+    iso.max_gradient = 0.01;
+    CHECK_EQ(lz_iso_search(&iso, v3(0, 0, -2), v3(0, 0, 1), 0, 4, z, 3), 0);
+    pt_free(&r);
+    /* not open: the container closes a function that is inside everywhere */
+    pt_parse(&r, "isosurface { function { -1 } contained_by { sphere { 0, 1 } } }\n"
+                 "isosurface { function { -1 } contained_by { sphere { 0, 1 } } open }\n");
+    PT_OK(&r);
+    CHECK(lz_scene_commit(r.s, 1));
+    lz_ray ray;
+    ray.o = v3(0, 0, -3);
+    ray.d = v3(0, 0, 1);
+    lz_hit h;
+    CHECK_EQ(lz_geom_intersect(r.s->objects[0], &ray, 1e-6, HUGE_VAL, &h), 1);
+    CHECK_NEAR(h.t, 2, 1e-12);
+    lz_vec3 ng, ns;
+    lz_geom_normal(&h, &ray, &ng, &ns);
+    CHECK_NEAR(ng.z, -1, 1e-12);
+    CHECK_EQ(lz_geom_intersect(r.s->objects[1], &ray, 1e-6, HUGE_VAL, &h), 0);
     pt_free(&r);
 }
