@@ -40,25 +40,6 @@ int lz_tracer_init(lz_tracer *t, const lz_scene *s)
 
 void lz_tracer_free(lz_tracer *t) { lz_shadow_ctx_free(&t->shadow); }
 
-/* POV-Ray's Bounding_Threshold: with fewer objects there are no bounding slabs and the
- * camera's interior list keeps the scene order (section 4.4). */
-#define BOUNDING_THRESHOLD 3
-
-void lz_camera_interiors(const lz_scene *s, lz_vec3 p, lz_ilist *out)
-{
-    out->n = 0;
-    int slabs = s->nobjects >= BOUNDING_THRESHOLD;
-    for (int pass = 0; pass < (slabs ? 2 : 1); pass++) {
-        for (size_t i = 0; i < s->nobjects; i++) {
-            const lz_object *o = s->objects[i];
-            if (slabs && (pass == 0) == lz_bbox_is_bounded(o->bounds))
-                continue;
-            if (lz_geom_inside(o, p))
-                lz_ilist_append(out, o->interior);
-        }
-    }
-}
-
 /* The rgb seen where a ray hits nothing: transmit premultiplied, filter ignored (section 7). */
 static lz_rgb background(const lz_scene *s)
 {
@@ -352,7 +333,7 @@ lz_rgb lz_trace_ray(lz_tracer *t, const lz_ray *r, const lz_ilist *il, int level
     unsigned skip = ((flags & LZ_RAYF_IMAGE) ? LZ_OBJ_NO_IMAGE : 0u) |
                     ((flags & LZ_RAYF_REFLECTION) ? LZ_OBJ_NO_REFLECTION : 0u);
     lz_hit h;
-    if (!lz_scene_closest(t->scene, r, LZ_MIN_ISECT_DEPTH, LZ_MAX_DISTANCE, skip, &h)) {
+    if (!lz_scene_closest(t->scene, r, LZ_MIN_ISECT_DEPTH, HUGE_VAL, skip, &h)) {
         col = background(t->scene);
     } else {
         lz_explain *saved = t->ex;
