@@ -895,3 +895,47 @@ TEST(chapter_isosurface_thin_and_closed)
     CHECK_EQ(lz_geom_intersect(r.s->objects[1], &ray, 1e-6, HUGE_VAL, &h), 0);
     pt_free(&r);
 }
+
+TEST(chapter_trace_conductor_and_tir)
+{
+    /* A conductor seen head-on reflects ((n-1)^2 + k^2)/((n+1)^2 + k^2) per channel and
+     * transmits nothing; a ray inside glass beyond the critical angle is reflected totally. */
+    pt_result r;
+    pt_parse(&r, "sphere { <0, 0, 5>, 1 pigment { rgb 0 } finish { ambient 0 diffuse 0\n"
+                 "#ifdef (luz) fresnel_split conductor <0.2, 1.5, 1>, <3, 0, 1> #end } }\n");
+    PT_OK(&r);
+    CHECK(lz_scene_commit(r.s, 1));
+    lz_tracer t;
+    CHECK(lz_tracer_init(&t, r.s));
+    lz_explain ex;
+    memset(&ex, 0, sizeof ex);
+    ex.cur = -1;
+    t.ex = &ex;
+    lz_ray ray;
+    ray.o = v3(0, 0, 0);
+    ray.d = v3(0, 0, 1);
+    lz_ilist il;
+    il.n = 0;
+    lz_trace_ray(&t, &ray, &il, 0, 1.0, LZ_RAY_PRIMARY, LZ_RAYF_IMAGE);
+    CHECK_NEAR(ex.nodes[0].refl.r, 9.64 / 10.44, 1e-12);
+    CHECK_NEAR(ex.nodes[0].refl.g, 0.04, 1e-12);
+    CHECK_NEAR(ex.nodes[0].refl.b, 1.0 / 5.0, 1e-12); /* (0^2 + 1)/(2^2 + 1) */
+    CHECK_EQ(ex.nodes[0].has_transmission, 0);
+    lz_ex_free(&ex);
+    lz_tracer_free(&t);
+    pt_free(&r);
+
+    lz_interior glass;
+    lz_interior_default(&glass);
+    glass.ior = 1.5;
+    lz_finish f;
+    lz_finish_default(&f);
+    f.fresnel_split = 1;
+    il.n = 0;
+    lz_ilist_append(&il, &glass); /* inside the glass, leaving it */
+    lz_rgb refl;
+    double rw, ft;
+    lz_chapter_fresnel_split(&f, cos(45 * DEG), &il, &glass, 1.0, &refl, &rw, &ft);
+    CHECK_NEAR(refl.r, 1.0, 0);
+    CHECK_NEAR(ft, 0.0, 0);
+}
