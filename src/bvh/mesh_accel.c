@@ -17,15 +17,18 @@
  * the same way for every triangle that shares them, and the three 2D edge
  * functions decide inside/outside with exact sign symmetry, so a ray through
  * a shared edge or vertex of a closed mesh always hits one of its triangles.
- * Only the accepted triangle is then recomputed in double from the mesh's
- * own vertices and the caller's double ray, for the t, u, v it reports.
- * There is no epsilon: the caller's tmin keeps secondary rays off their
- * surface (geom.h).
+ * Each candidate the float test accepts is then recomputed in double from
+ * the same float vertices and the caller's double ray: that t is compared
+ * with the caller's tmin/tmax and reported with its u, v, so a surface's
+ * own float rounding never passes for a hit.  There is no epsilon: the
+ * caller's tmin keeps secondary rays off their surface (geom.h).
  *
  * Kernels: the portable C99 kernels are always compiled; with SSE2 (every
  * x86-64 build, unless LZ_NO_SIMD) the same arithmetic runs 4 lanes at a
  * time.  Both do the same float operations in the same order, so they give
- * bit-identical results; contraction to FMA is turned off for that.
+ * bit-identical results (tested); contraction to FMA is turned off for that.
+ * Optional 8-wide AVX2 nodes (lz_mesh_accel_prefer_width8) visit the same
+ * leaves with the same tests.
  */
 #include "bvh/bvh.h"
 
@@ -45,8 +48,9 @@
 
 /*
  * AVX2 8-wide nodes: compiled into every x86-64 build with GCC or clang
- * (function target attributes) and chosen at build time when the CPU has
- * AVX2, so the default build gets them without -mavx2.  Leaves stay 4-wide.
+ * (function target attributes, so no -mavx2 is needed) and used for trees
+ * built after lz_mesh_accel_prefer_width8(1) on CPUs with AVX2.  Leaves
+ * stay 4-wide.
  */
 #if LZ_BVH_SSE && defined(__GNUC__) && (defined(__x86_64__) || defined(__i386__)) && !defined(LZ_NO_AVX2)
 #define LZ_BVH_AVX2 1
@@ -89,11 +93,12 @@ struct lz_mesh_accel {
 /* Deep enough for any tree build.c makes (depth <= 64 SAH levels + 32 halvings, 7 pushes each). */
 #define STACK_MAX 1024
 
-static int force_portable, force_width4;
+static int force_portable, force_width4, prefer_width8;
 
 int lz_mesh_accel_has_simd(void) { return LZ_BVH_SSE; }
 void lz_mesh_accel_force_portable(int on) { force_portable = on; }
 void lz_mesh_accel_force_width4(int on) { force_width4 = on; }
+void lz_mesh_accel_prefer_width8(int on) { prefer_width8 = on; }
 
 static int cpu_has_avx2(void)
 {
@@ -335,7 +340,12 @@ lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
         return NULL;
     }
     /* Binary tree of L leaves: L blocks; the wide nodes are counted first. */
-    a->width = (cpu_has_avx2() && !force_portable && !force_width4) ? 8 : 4;
+    /*
+     * 4-wide by default: measured side by side (bench --width8), the 8-wide
+     * AVX2 nodes were no faster on the bunny and dragon and slower on San
+     * Miguel (four cache lines a node), so they are opt-in.
+     */
+    a->width = (prefer_width8 && cpu_has_avx2() && !force_portable && !force_width4) ? 8 : 4;
     uint32_t cap = (t.nnodes + 1) / 2, capw = count_nodes(t.nodes, 0, a->width);
     collapse_ctx c;
     c.t = &t;

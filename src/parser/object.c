@@ -32,7 +32,7 @@ int pz_is_object_kw(int kw)
 
 pz_obj *pz_new_obj(pz *P, pz_okind kind, const pz_tok *at)
 {
-    pz_obj *o = pz_alloc(P, sizeof *o);
+    pz_obj *o = pz_alloc_obj(P, sizeof *o);
     o->kind = kind;
     o->o.xform = lz_xform_identity();
     o->o.pos.file = at->file;
@@ -49,7 +49,7 @@ static lz_texture *tex_copy(pz *P, const lz_texture *t)
 {
     if (!t)
         return NULL;
-    lz_texture *c = pz_alloc(P, sizeof *c);
+    lz_texture *c = pz_alloc_obj(P, sizeof *c);
     *c = *t;
     return c;
 }
@@ -58,21 +58,21 @@ static lz_interior *int_copy(pz *P, const lz_interior *i)
 {
     if (!i)
         return NULL;
-    lz_interior *c = pz_alloc(P, sizeof *c);
+    lz_interior *c = pz_alloc_obj(P, sizeof *c);
     *c = *i;
     return c;
 }
 
 pz_obj *pz_obj_copy(pz *P, const pz_obj *o)
 {
-    pz_obj *c = pz_alloc(P, sizeof *c);
+    pz_obj *c = pz_alloc_obj(P, sizeof *c);
     *c = *o;
     c->o.texture = tex_copy(P, o->o.texture);
     c->o.interior = int_copy(P, o->o.interior);
     c->tex = tex_copy(P, o->tex);
     c->interior = int_copy(P, o->interior);
     if (o->kind == PO_GROUP && o->nkids) {
-        c->kids = pz_alloc(P, (size_t)o->nkids * sizeof *c->kids);
+        c->kids = pz_alloc_obj(P, (size_t)o->nkids * sizeof *c->kids);
         c->capkids = o->nkids;
         for (int i = 0; i < o->nkids; i++)
             c->kids[i] = pz_obj_copy(P, o->kids[i]);
@@ -114,7 +114,7 @@ static void push_kid(pz *P, pz_obj *g, pz_obj *k)
 {
     if (g->nkids == g->capkids) {
         int ncap = g->capkids ? g->capkids * 2 : 8;
-        pz_obj **n = pz_alloc(P, (size_t)ncap * sizeof *n);
+        pz_obj **n = pz_alloc_obj(P, (size_t)ncap * sizeof *n);
         if (g->nkids)
             memcpy(n, g->kids, (size_t)g->nkids * sizeof *n);
         g->kids = n;
@@ -215,7 +215,7 @@ static lz_texture *target_texture(pz *P, pz_obj *ob, const pz_tok *kw)
         pz_fatal_at(P, kw, "'%.*s' cannot be used on a light_source", kw->len, kw->s);
     lz_texture **slot = texture_slot(ob);
     if (!*slot) {
-        *slot = pz_alloc(P, sizeof **slot);
+        *slot = pz_alloc_obj(P, sizeof **slot);
         **slot = P->deftex;
     }
     return *slot;
@@ -249,21 +249,18 @@ static void set_texture(pz *P, lz_texture **slot, const pz_tok *kw)
 
 static void material(pz *P, pz_obj *ob, const pz_tok *kw)
 {
-    pz_tok open = *pz_expect(P, '{', "after 'material'");
-    for (;;) {
-        pz_tok t = *pz_next(P);
-        if (t.type == TK_KW && t.kw == KW_texture) {
-            set_texture(P, texture_slot(ob), &t);
-        } else if (t.type == TK_KW && t.kw == KW_interior) {
-            lz_interior **slot = ob->kind == PO_GROUP ? &ob->interior : &ob->o.interior;
-            *slot = pz_interior_block(P);
-        } else {
-            pz_unget(P);
-            break;
-        }
+    pz_tok at = *pz_peek(P);
+    pz_material *m = pz_material_block(P);
+    lz_texture **slot = texture_slot(ob);
+    if (m->tex) {
+        if (*slot && !texture_opaque(m->tex))
+            pz_fatal_at(P, &at, "layered textures (a second, transparent texture on one object) "
+                                "are not supported by luz");
+        *slot = m->tex;
     }
+    if (m->interior)
+        *(ob->kind == PO_GROUP ? &ob->interior : &ob->o.interior) = m->interior;
     (void)kw;
-    pz_close(P, &open, "material");
 }
 
 static unsigned flag_of(int kw)
@@ -327,7 +324,7 @@ static int object_mod(pz *P, pz_obj *ob, const pz_tok *kw)
         lz_interior **slot = ob->kind == PO_GROUP ? &ob->interior : &ob->o.interior;
         pz_tok open = *pz_expect(P, '{', "after 'interior'");
         if (!*slot) {
-            *slot = pz_alloc(P, sizeof **slot);
+            *slot = pz_alloc_obj(P, sizeof **slot);
             lz_interior_default(*slot);
         }
         pz_parse_interior_body(P, *slot);
@@ -404,6 +401,8 @@ static int parse_triangle(pz *P, pz_obj *ob, const pz_tok *kw)
 {
     lz_object *o = &ob->o;
     int smooth = kw->kw == KW_smooth_triangle;
+    pz_tok zero_at;
+    memset(&zero_at, 0, sizeof zero_at);
     o->shape = LZ_SHAPE_TRIANGLE;
     o->u.tri.smooth = smooth;
     for (int i = 0; i < 3; i++) {
@@ -415,11 +414,16 @@ static int parse_triangle(pz *P, pz_obj *ob, const pz_tok *kw)
             pz_tok at = *pz_peek(P);
             lz_vec3 n = pz_vector(P);
             double l = v3_len(n);
-            if (l == 0)
-                pz_warn_at(P, &at, LUZ_SEVERITY_WARNING,
-                           "zero-length normal in smooth_triangle (left as it is)");
+            if (l == 0 && !zero_at.file)
+                zero_at = at;
             o->u.tri.n[i] = l > 0 ? v3_scale(n, 1.0 / l) : n;
         }
+    }
+    if (zero_at.file) {
+        /* POV-Ray finds such a smooth_triangle degenerate; it does not render */
+        pz_warn_at(P, &zero_at, LUZ_SEVERITY_WARNING,
+                   "zero-length normal: degenerate smooth_triangle, dropped (as POV-Ray does)");
+        return 0;
     }
     lz_vec3 c = v3_cross(v3_sub(o->u.tri.p[0], o->u.tri.p[1]), v3_sub(o->u.tri.p[2], o->u.tri.p[1]));
     if (v3_len(c) < 1e-10) {

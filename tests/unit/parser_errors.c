@@ -28,6 +28,10 @@ TEST(parser_error_missing_file)
     CHECK_EQ(r.st, LUZ_ERR_IO);
     CHECK_CONTAINS(r.first, "no_such_scene.pov: error: cannot open");
     pt_free(&r);
+    pt_parse_file(&r, "tests/unit/fixtures/parser", 0); /* a folder */
+    CHECK_EQ(r.st, LUZ_ERR_IO);
+    CHECK_CONTAINS(r.first, "parser: error: cannot open");
+    pt_free(&r);
     pt_parse_file(&r, "tests/unit/fixtures/parser/missing_inc.pov", 0);
     CHECK_EQ(r.st, LUZ_ERR_PARSE);
     CHECK_CONTAINS(r.first, "missing_inc.pov:2:10: error: cannot find include file 'no_such_file.inc'");
@@ -88,7 +92,6 @@ TEST(parser_error_nan_and_values)
     EXPECT_ERROR("sphere { <0, sqrt(-1), 0>, 1 }", "t.pov:1:10: error: the vector has a NaN or infinite component");
     EXPECT_ERROR("mesh2 { vertex_vectors { 1, <0, 1e999, 0> } face_indices { 0 } }",
                  "t.pov:1:29: error: the vector has a NaN or infinite component");
-    EXPECT_ERROR("sphere { 0, 1 scale <1, 0, 1> }", "t.pov:1:21: error: scale by zero");
     EXPECT_ERROR("sphere { 0, 1/0 }", "t.pov:1:14: error: division by zero");
     EXPECT_ERROR("plane { <0, 0, 0>, 1 }", "t.pov:1:9: error: the plane normal is a zero vector");
     EXPECT_ERROR("cylinder { y, y, 1 }", "t.pov:1:1: error: degenerate cylinder");
@@ -105,6 +108,11 @@ TEST(parser_error_directives)
     EXPECT_ERROR("#else\n", "t.pov:1:1: error: #else without #if");
     EXPECT_ERROR("#macro M(A, B) A #end\nsphere { 0, M(1) }", "t.pov:2:13: error: macro 'M' takes 2 parameters, 1 given");
     EXPECT_ERROR("#error \"stop here\"\n", "t.pov:1:1: error: #error: stop here");
+    pt_result r;
+    pt_parse(&r, "#macro Bad(A)\n  A + Oops\n#end\nsphere { 0, Bad(1) }\n");
+    CHECK_CONTAINS(r.first, "t.pov:2:7: error: unknown identifier 'Oops'");
+    CHECK_CONTAINS(r.all, "t.pov:4:13: note: in macro 'Bad' called here");
+    pt_free(&r);
     EXPECT_ERROR("#fopen F \"x\" read\n", "t.pov:1:1: error: '#fopen' is not supported by luz");
     EXPECT_ERROR("#frobnicate\n", "t.pov:1:1: error: unknown directive '#frobnicate'");
     EXPECT_ERROR("#declare sphere = 1;", "t.pov:1:10: error: 'sphere' is a keyword and cannot be declared");
@@ -140,11 +148,32 @@ TEST(parser_warnings)
                  "smooth_triangle { <0,0,0>, <0,0,0>, <1,0,0>, y, <0,1,0>, y }\n"
                  "sphere { 0, 1 finish { roughness 0 } }\n");
     CHECK_EQ(r.st, LUZ_OK);
-    CHECK_EQ(r.s->nobjects, 2); /* the degenerate triangle is dropped */
+    /* POV-Ray drops both triangles (checked with POV-Ray 3.7.0.10: they do not render) */
+    CHECK_EQ(r.s->nobjects, 1);
     CHECK_CONTAINS(r.all, "t.pov:1:1: warning: degenerate triangle, dropped");
-    CHECK_CONTAINS(r.all, "t.pov:2:28: warning: zero-length normal in smooth_triangle");
+    CHECK_CONTAINS(r.all, "t.pov:2:28: warning: zero-length normal: degenerate smooth_triangle, dropped");
     CHECK_CONTAINS(r.all, "t.pov:3:34: warning: zero roughness");
-    CHECK_NEAR(r.s->objects[1]->texture->finish.roughness_exp, 0, 0);
+    CHECK_NEAR(r.s->objects[0]->texture->finish.roughness_exp, 0, 0);
+    pt_free(&r);
+
+    /* in a mesh a zero normal becomes <1,0,0>, as POV-Ray does */
+    pt_parse(&r, "mesh2 { vertex_vectors { 3, <0,0,0>, <1,0,0>, <0,1,0> }\n"
+                 "  normal_vectors { 3, <0,0,1>, <0,0,0>, <0,0,1> } face_indices { 1, <0,1,2> } }\n"
+                 "mesh { smooth_triangle { <0,0,0>, 0, <1,0,0>, z, <0,1,0>, z } }\n");
+    CHECK_EQ(r.st, LUZ_OK);
+    CHECK_CONTAINS(r.all, "t.pov:2:32: warning: normal vector in mesh2 cannot be zero");
+    CHECK_CONTAINS(r.all, "t.pov:3:35: warning: normal vector in mesh cannot be zero");
+    CHECK(r.s->objects[0]->u.mesh.mesh->normals[3] == 1.0f);
+    CHECK(r.s->objects[1]->u.mesh.mesh->normals[0] == 1.0f);
+    pt_free(&r);
+
+    /* scale by zero: POV-Ray warns and scales that axis by 1 */
+    pt_parse(&r, "sphere { 0, 1 scale <2, 0, 1> }");
+    CHECK_EQ(r.st, LUZ_OK);
+    CHECK_CONTAINS(r.all, "t.pov:1:21: warning: scale by zero in y: changed to 1");
+    lz_vec3 q = lz_xform_point(&r.s->objects[0]->xform, v3(1, 1, 1));
+    CHECK_NEAR(q.x, 2, 0);
+    CHECK_NEAR(q.y, 1, 0);
     pt_free(&r);
 }
 

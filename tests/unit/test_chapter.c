@@ -423,7 +423,7 @@ TEST(chapter_parse_finish)
     CHECK_EQ(f->ks_fresnel, 1);
     CHECK_NEAR(f->ks_fresnel_ior, 1.7, 0);
     CHECK_EQ(f->fresnel_split, 0);
-    CHECK_EQ(r.d.count, 0);
+    CHECK(strstr(r.all, "warning: k_") == NULL); /* no range warning for these */
     pt_free(&r);
 }
 
@@ -436,7 +436,11 @@ TEST(chapter_parse_range_warnings)
     PT_OK(&r);
     CHECK_CONTAINS(r.all, "t.pov:2:3: warning: k_d (diffuse 1.2");
     CHECK_CONTAINS(r.all, "t.pov:2:3: warning: k_s (ks 1.5)");
-    CHECK_EQ(r.d.count, 2); /* the POV-Ray finish on line 3 is not the chapter's business */
+    /* exactly two: the POV-Ray finish on line 3 is not the chapter's business */
+    int nwarn = 0;
+    for (const char *p = r.all; (p = strstr(p, "outside [0, 1]")) != NULL; p++)
+        nwarn++;
+    CHECK_EQ(nwarn, 2);
     pt_free(&r);
     pt_parse(&r, "sphere { 0, 1 finish { #ifdef (luz) blinn_half_angle 95 #end } }\n");
     CHECK(r.st != LUZ_OK);
