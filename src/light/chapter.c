@@ -68,9 +68,18 @@ static uint64_t point_key(lz_vec3 p, int light_index)
 }
 
 lz_rgb lz_chapter_area_shadow(lz_shadow_ctx *ctx, const lz_light *l, int light_index, lz_vec3 P,
-                              const lz_ilist *eye, lz_rgb lc)
+                              lz_vec3 Lc, const lz_ilist *eye, lz_rgb lc)
 {
     int n = l->area_samples;
+    lz_vec3 a1 = l->axis1, a2 = l->axis2;
+    if (l->orient) {
+        /* an orthonormal pair across the direction to the light, |axis1| long (as light.c) */
+        double len = v3_len(l->axis1);
+        lz_vec3 helper = fabs(fabs(Lc.z) - 1.0) < 0.01 ? v3(0, 1, 0) : v3(0, 0, 1);
+        a1 = v3_norm(v3_cross(Lc, helper));
+        a2 = v3_scale(v3_norm(v3_cross(Lc, a1)), len);
+        a1 = v3_scale(a1, len);
+    }
     uint64_t key = point_key(P, light_index);
     lz_rgb sum = rgb(0, 0, 0);
     for (int k = 0; k < n; k++) {
@@ -92,7 +101,7 @@ lz_rgb lz_chapter_area_shadow(lz_shadow_ctx *ctx, const lz_light *l, int light_i
             u = 0.5 * r * cos(phi);
             v = 0.5 * r * sin(phi);
         }
-        lz_vec3 off = v3_add(v3_scale(l->axis1, u), v3_scale(l->axis2, v));
+        lz_vec3 off = v3_add(v3_scale(a1, u), v3_scale(a2, v));
         lz_vec3 L;
         double dist;
         lz_light_ray(l, P, off, &L, &dist);

@@ -17,7 +17,9 @@
  *    floor(sqrt N), ny = floor(N/nx)) each jittered once, plus N - nx*ny rays
  *    jittered over the whole light; the jitter is a hash of area_seed, the
  *    shading point and the sample index, so renders are reproducible and
- *    thread-independent, and penumbrae converge without grid banding.
+ *    thread-independent, and penumbrae converge without grid banding;
+ *    `circular` maps the square samples onto the disc, `orient` turns the light to
+ *    face the shading point; `adaptive` and `jitter` do not apply.
  * Attenuation kinds (atten_kind: none, 1/d^2, min(1/(c1 + c2 d + c3 d^2), 1))
  * are in light.c's lz_light_attenuation.
  */
@@ -38,8 +40,12 @@ double lz_chapter_distant_dist(void);
  */
 void lz_chapter_stratified(int n, int k, uint32_t seed, uint64_t key, double *u, double *v);
 
-/* Visibility-weighted colour for an area light with area_samples > 0. */
+/*
+ * Visibility-weighted colour for an area light with area_samples > 0; L: the
+ * unit direction to the light's centre (for `orient`, which turns the axes
+ * to face P as POV-Ray's orient does, both |axis1| long).
+ */
 lz_rgb lz_chapter_area_shadow(lz_shadow_ctx *ctx, const lz_light *l, int light_index, lz_vec3 P,
-                              const lz_ilist *eye, lz_rgb lc);
+                              lz_vec3 L, const lz_ilist *eye, lz_rgb lc);
 
 #endif

@@ -227,7 +227,7 @@ lz_rgb lz_light_shadow(lz_shadow_ctx *ctx, const lz_light *l, int light_index, l
                        lz_vec3 L, double dist, const lz_ilist *eye, lz_rgb lc)
 {
     if (l->area && l->area_samples > 0) /* luz-only chapter hook (issue 5): light/chapter.c */
-        return lz_chapter_area_shadow(ctx, l, light_index, P, eye, lc);
+        return lz_chapter_area_shadow(ctx, l, light_index, P, L, eye, lc);
     int n1 = l->n1 > 0 ? l->n1 : 1, n2 = l->n2 > 0 ? l->n2 : 1;
     if (!l->area || n1 * n2 <= 1 || n1 * n2 > ctx->grid_cap)
         return lz_shadow_ray(ctx, P, L, dist, eye, lc);
