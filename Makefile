@@ -322,3 +322,13 @@ build/test/preview_window: tests/preview/window_test.c build/libluz.a
 test: build/test/preview_window
 
 -include $(LZ_PREVIEW_OBJ:.o=.d) $(LZ_PREVIEW_TOBJ:.o=.d) $(LZ_PREVIEW_TEST_OBJ:.o=.d)
+
+# ---- gallery (chapter branch) ----
+# The illumination chapter's scenes (reference_scenes/chapter/) on one page.
+.PHONY: gallery
+gallery: build/luz
+	@sh tools/gallery.sh
+# The chapter scenes that have a POV-Ray equivalent, against a live POV-Ray.
+.PHONY: gallery-xcheck
+gallery-xcheck: build/luz build/tools/imgdiff
+	@sh tools/gallery.sh --xcheck

@@ -13,6 +13,7 @@
  * transforms accumulate in lz_object.xform (object -> world).
  */
 #include "parser/pstate.h"
+#include "parser/chapter.h" /* luz-only chapter hooks (issue 5) */
 
 #include <math.h>
 #include <string.h>
@@ -23,6 +24,7 @@ int pz_is_object_kw(int kw)
     case KW_sphere: case KW_plane: case KW_box: case KW_cylinder: case KW_cone: case KW_disc:
     case KW_triangle: case KW_smooth_triangle: case KW_mesh: case KW_mesh2: case KW_union:
     case KW_object: case KW_light_source:
+    case KW_torus: case KW_isosurface: /* chapter branch (issue 5) */
         return 1;
     default: return 0;
     }
@@ -479,6 +481,7 @@ static int parse_shape_params(pz *P, pz_obj *ob, const pz_tok *kw)
             o->u.disc.hole = pz_float(P);
         return 1;
     }
+    case KW_torus: return pz_chapter_torus_params(P, ob); /* chapter hook (parser/chapter.c) */
     default: return parse_triangle(P, ob, kw);
     }
 }
@@ -520,6 +523,7 @@ pz_obj *pz_parse_object(pz *P, const pz_tok *kw)
     case KW_light_source: ob = pz_parse_light(P, kw); break;
     case KW_object: ob = parse_object_ref(P, kw); break;
     case KW_union: ob = parse_union(P, kw); break;
+    case KW_isosurface: ob = pz_chapter_parse_isosurface(P, kw); break; /* chapter hook */
     case KW_mesh:
     case KW_mesh2: {
         pz_tok open = *pz_expect(P, '{', "after 'mesh'");
@@ -529,6 +533,9 @@ pz_obj *pz_parse_object(pz *P, const pz_tok *kw)
         else
             pz_parse_mesh2(P, ob);
         pz_object_mods(P, ob);
+        while (pz_chapter_mesh_item(P, ob)) /* luz-only chapter hook (parser/chapter.c) */
+            pz_object_mods(P, ob);
+        pz_chapter_mesh_done(P, ob, kw);
         pz_close(P, &open, pz_kw_name(kw->kw));
         break;
     }

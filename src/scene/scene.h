@@ -83,6 +83,14 @@ typedef struct lz_finish {
     /* luz-only extensions (chapter models); LZ_SPECULAR_POV is POV-Ray's own. */
     lz_specular_model specular_model;
     double ks, kn;          /* chapter k_s and exponent n for the non-POV models */
+    /* luz-only chapter extensions, continued (issue 5; src/shade/chapter.h).  All zero
+     * (off) by default, so POV-Ray's path never sees them. */
+    int ks_rule;            /* derive k_s = 1 - k_d (the chapter's k_d + k_s = 1) */
+    int ks_fresnel;         /* k_s = Fresnel reflectance at the light's incidence angle */
+    double ks_fresnel_ior;  /* ior for ks_fresnel; 0: the object's interior ior */
+    int fresnel_split;      /* ray tree children weighted by exact F_r and F_t = 1 - F_r */
+    int conductor;          /* Fresnel from the complex index (cond_n + i cond_k) per channel */
+    lz_rgb cond_n, cond_k;
 } lz_finish;
 
 typedef struct lz_texture {
@@ -109,6 +117,8 @@ typedef enum lz_shape {
     LZ_SHAPE_DISC,
     LZ_SHAPE_TRIANGLE,        /* also smooth_triangle (has_normals) */
     LZ_SHAPE_MESH,            /* an instance of a shared lz_mesh */
+    LZ_SHAPE_TORUS,           /* chapter branch (issue 5): geom/torus.c */
+    LZ_SHAPE_ISOSURFACE,      /* chapter branch (issue 5): geom/iso.c */
     LZ_SHAPE_COUNT
 } lz_shape;
 
@@ -125,6 +135,9 @@ typedef struct lz_mesh {
     uint8_t *flat;       /* per triangle: 1 if its three normals are equal (or none) */
     struct lz_mesh_accel *accel; /* built at commit by bvh/, owned by the mesh */
     int refcount;
+    /* luz-only chapter tonalization (issue 5; src/geom/chapter.h): 0 POV-Ray's own. */
+    int tonal;           /* LZ_TONAL_* */
+    double crease_deg;   /* computed vertex normals average only across flatter edges */
 } lz_mesh;
 
 typedef struct lz_object {
@@ -141,6 +154,8 @@ typedef struct lz_object {
             int smooth;
         } tri;
         struct { lz_mesh *mesh; int has_inside; lz_vec3 inside_vector; } mesh;
+        struct { double major, minor; int sturm; } torus; /* about the y axis */
+        struct { const struct lz_iso *iso; } iso; /* owned by the scene (lz_scene_alloc) */
     } u;
     int has_xform;    /* 0: identity */
     lz_xform xform;   /* object -> world */
@@ -191,6 +206,13 @@ typedef struct lz_light {
     double c1, c2, c3;
     lz_rgb ambient;    /* per-light ambient intensity I_a,i (default 0) */
     lz_srcpos pos_src;
+    /* luz-only chapter extensions, continued (issue 5; src/light/chapter.h). */
+    int chapter_spot;        /* I cos^c(theta) inside the cut-off gamma, 0 outside */
+    double spot_exponent;    /* c */
+    double spot_cutoff_deg;  /* gamma, the cone's half-angle in degrees (OpenGL's cut-off) */
+    int distant;             /* constant-luminance distant light along pos - point_at */
+    int area_samples;        /* > 0: stratified-jittered area sampling with this many rays */
+    uint32_t area_seed;      /* seed of that sampling (default 0) */
 } lz_light;
 
 /* ---- camera (section 1) ---- */
@@ -238,6 +260,8 @@ lz_texture *lz_scene_new_texture(lz_scene *s);  /* default texture: black pigmen
 lz_interior *lz_scene_new_interior(lz_scene *s);
 lz_mesh *lz_scene_new_mesh(lz_scene *s);        /* zeroed; arrays allocated by the caller with malloc, owned by the scene afterwards */
 const char *lz_scene_intern(lz_scene *s, const char *str);
+/* Zeroed storage owned by the scene, freed with it (chapter branch: isosurface data). */
+void *lz_scene_alloc(lz_scene *s, size_t size);
 /* Adds an object (copied); returns its id or -1 on out of memory. */
 int lz_scene_add_object(lz_scene *s, const lz_object *o);
 int lz_scene_add_light(lz_scene *s, const lz_light *l);

@@ -18,6 +18,9 @@
 #include "geom/geom.h"
 #include "scene/accel.h"
 #include "shade/shade.h"
+#include "shade/chapter.h" /* luz-only chapter hooks (issue 5) */
+#include "geom/chapter.h"
+#include "trace/chapter.h"
 #include "trace/explain.h"
 
 int lz_tracer_init(lz_tracer *t, const lz_scene *s)
@@ -171,6 +174,7 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
     if (lv > 0.0 && lv < 3.7 - 1e-9)
         att = 1.0 - (pc.f * rgb_max3(C) + pc.t); /* legacy scenes (section 2.1) */
 
+    /* t->ambient includes the chapter's per-light ambient I_a,i (issue 5). */
     lz_rgb res = lz_shade_ambient(f, C, att, t->ambient);
     if (ex) {
         lz_ex_node *e = &ex->nodes[node];
@@ -190,10 +194,17 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
     lz_rgb refl;
     lz_shade_reflectivity(f, cosi, f->refl_fresnel ? relative_ior(il, o->interior) : 1.0, C,
                           &refl, &rw);
+    double ft = 1.0; /* luz-only chapter hook (issue 5): exact Fresnel split of the children */
+    if (f->fresnel_split)
+        lz_chapter_fresnel_split(f, cosi, il, o->interior, weight, &refl, &rw, &ft);
 
     /* Lights (section 2.1). */
     int lit = f->diffuse != 0.0 || f->diffuse_back != 0.0 || f->specular != 0.0 ||
               f->phong != 0.0 || (f->specular_model != LZ_SPECULAR_POV && f->ks != 0.0);
+    if (lz_chapter_tonal(o)) { /* luz-only chapter hook (issue 5): flat / gouraud meshes */
+        res = lz_chapter_tonal_local(t, r, il, h, P);
+        lit = 0;
+    }
     for (size_t i = 0; lit && i < s->nlights; i++) {
         const lz_light *l = &s->lights[i];
         lz_ex_light *el = ex ? lz_ex_light_new(ex, node) : NULL;
@@ -231,7 +242,11 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
         }
         if (fabs(lc.r) > LZ_EPSILON || fabs(lc.g) > LZ_EPSILON || fabs(lc.b) > LZ_EPSILON) {
             lz_rgb d, hl;
-            lz_shade_light(f, C, att, r->d, N, L, dist, lc, l->shadowless, back, &d, &hl);
+            if (f->ks_fresnel) /* luz-only chapter hook (issue 5): k_s from Fresnel */
+                lz_chapter_shade_light(f, C, att, r->d, N, L, dist, o->interior->ior, lc,
+                                       l->shadowless, back, &d, &hl);
+            else
+                lz_shade_light(f, C, att, r->d, N, L, dist, lc, l->shadowless, back, &d, &hl);
             res = rgb_add(res, rgb_add(d, hl));
             if (el) {
                 el = &ex->lights[ex->nl - 1];
@@ -248,6 +263,8 @@ static lz_rgb shade_hit(lz_tracer *t, const lz_ray *r, const lz_ilist *il, const
     lz_rgb fil = lz_colour_transm(&pc);
     if (f->conserve_energy)
         fil = rgb_mul(fil, lz_shade_conserve(refl));
+    if (f->fresnel_split) /* luz-only chapter hook: F_t = 1 - F_r */
+        fil = rgb_scale(fil, ft);
     double trans = fabs(rgb_grey(fil));
     if (trans > 1.0)
         trans = 1.0;
