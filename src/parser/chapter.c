@@ -17,32 +17,32 @@
 #include "shade/chapter.h"
 
 /* The text of a token, keyword or identifier (phong, on, off are POV-Ray keywords). */
-static int tok_is(const pz_tok *t, const char *word)
+static int tok_is(const lz_pov_tok *t, const char *word)
 {
     if (t->type != TK_IDENT && t->type != TK_KW)
         return 0;
     return t->len == (int)strlen(word) && memcmp(t->s, word, (size_t)t->len) == 0;
 }
 
-static double opt_float(pz *P, double dflt) { return pz_starts_float(P) ? pz_float(P) : dflt; }
+static double opt_float(lz_pov *P, double dflt) { return lz_pov_starts_float(P) ? lz_pov_float(P) : dflt; }
 
-static void specular_model(pz *P, lz_finish *f)
+static void specular_model(lz_pov *P, lz_finish *f)
 {
     static const char *const names[] = { "pov", "phong", "blinn", "romney" };
-    pz_tok t = *pz_next(P);
+    lz_pov_tok t = *lz_pov_next(P);
     for (int i = 0; i < (int)(sizeof names / sizeof names[0]); i++)
         if (tok_is(&t, names[i])) {
             f->specular_model = (lz_specular_model)i;
             return;
         }
-    pz_fatal_at(P, &t, "expected pov, phong, blinn or romney after 'specular_model'");
+    lz_pov_fatal_at(P, &t, "expected pov, phong, blinn or romney after 'specular_model'");
 }
 
 static const char *const finish_words[] = { "specular_model", "ks", "kn", "blinn_half_angle",
                                            "ks_rule", "ks_fresnel", "fresnel_split",
                                            "conductor" };
 
-int pz_chapter_finish_word(const pz_tok *t)
+int lz_pov_chapter_finish_word(const lz_pov_tok *t)
 {
     if (t->type != TK_IDENT)
         return 0;
@@ -52,49 +52,49 @@ int pz_chapter_finish_word(const pz_tok *t)
     return 0;
 }
 
-int pz_chapter_finish_item(pz *P, lz_finish *f, const pz_tok *t)
+int lz_pov_chapter_finish_item(lz_pov *P, lz_finish *f, const lz_pov_tok *t)
 {
     if (t->type != TK_IDENT)
         return 0;
-    pz_tok kw = *t;
+    lz_pov_tok kw = *t;
     if (tok_is(&kw, "specular_model")) {
-        pz_next(P);
+        lz_pov_next(P);
         specular_model(P, f);
     } else if (tok_is(&kw, "ks")) {
-        pz_next(P);
-        f->ks = pz_float(P);
+        lz_pov_next(P);
+        f->ks = lz_pov_float(P);
     } else if (tok_is(&kw, "kn")) {
-        pz_next(P);
-        f->kn = pz_float(P);
+        lz_pov_next(P);
+        f->kn = lz_pov_float(P);
     } else if (tok_is(&kw, "blinn_half_angle")) {
-        pz_next(P);
-        pz_tok at = *pz_peek(P);
-        double b = pz_float(P);
+        lz_pov_next(P);
+        lz_pov_tok at = *lz_pov_peek(P);
+        double b = lz_pov_float(P);
         if (!(b > 0.0 && b < 90.0))
-            pz_fatal_at(P, &at, "blinn_half_angle must lie between 0 and 90 degrees");
+            lz_pov_fatal_at(P, &at, "blinn_half_angle must lie between 0 and 90 degrees");
         f->kn = lz_chapter_blinn_exponent(b);
         if (f->specular_model == LZ_SPECULAR_POV)
             f->specular_model = LZ_SPECULAR_BLINN;
     } else if (tok_is(&kw, "ks_rule")) {
-        pz_next(P);
+        lz_pov_next(P);
         f->ks_rule = opt_float(P, 1) != 0.0;
     } else if (tok_is(&kw, "ks_fresnel")) {
-        pz_next(P);
+        lz_pov_next(P);
         f->ks_fresnel = 1;
         f->ks_fresnel_ior = opt_float(P, 0);
         if (f->specular_model == LZ_SPECULAR_POV)
             f->specular_model = LZ_SPECULAR_BLINN;
     } else if (tok_is(&kw, "fresnel_split")) {
-        pz_next(P);
+        lz_pov_next(P);
         f->fresnel_split = opt_float(P, 1) != 0.0;
     } else if (tok_is(&kw, "conductor")) {
-        pz_next(P);
-        pz_tok at = *pz_peek(P);
-        lz_vec3 n = pz_vector(P);
-        pz_accept(P, ',');
-        lz_vec3 k = pz_vector(P);
+        lz_pov_next(P);
+        lz_pov_tok at = *lz_pov_peek(P);
+        lz_vec3 n = lz_pov_vector(P);
+        lz_pov_accept(P, ',');
+        lz_vec3 k = lz_pov_vector(P);
         if (!(n.x > 0.0 && n.y > 0.0 && n.z > 0.0) || k.x < 0.0 || k.y < 0.0 || k.z < 0.0)
-            pz_fatal_at(P, &at, "conductor needs n > 0 and k >= 0 in every channel");
+            lz_pov_fatal_at(P, &at, "conductor needs n > 0 and k >= 0 in every channel");
         f->conductor = 1;
         f->cond_n = rgb(n.x, n.y, n.z);
         f->cond_k = rgb(k.x, k.y, k.z);
@@ -106,58 +106,58 @@ int pz_chapter_finish_item(pz *P, lz_finish *f, const pz_tok *t)
 
 static int out01(double v) { return v < 0.0 || v > 1.0; }
 
-void pz_chapter_finish_done(pz *P, lz_finish *f, const pz_tok *at)
+void lz_pov_chapter_finish_done(lz_pov *P, lz_finish *f, const lz_pov_tok *at)
 {
     lz_chapter_finish_resolve(f);
     if (!(lz_chapter_local(f) || f->ks_rule || f->fresnel_split))
         return; /* a POV-Ray finish: its larger values are its own business */
     lz_rgb a = f->ambient;
     if (out01(a.r) || out01(a.g) || out01(a.b))
-        pz_warn_at(P, at, LUZ_SEVERITY_WARNING,
+        lz_pov_warn_at(P, at, LUZ_SEVERITY_WARNING,
                    "k_a (ambient) outside [0, 1]: the chapter's model expects 0 <= k_a <= 1");
     if (out01(f->diffuse))
-        pz_warn_at(P, at, LUZ_SEVERITY_WARNING,
+        lz_pov_warn_at(P, at, LUZ_SEVERITY_WARNING,
                    "k_d (diffuse %g) outside [0, 1]: the chapter's model expects 0 <= k_d <= 1",
                    f->diffuse);
     if (lz_chapter_local(f) && !f->ks_fresnel && out01(f->ks))
-        pz_warn_at(P, at, LUZ_SEVERITY_WARNING,
+        lz_pov_warn_at(P, at, LUZ_SEVERITY_WARNING,
                    "k_s (ks %g) outside [0, 1]: the chapter's model expects 0 <= k_s <= 1", f->ks);
 }
 
-int pz_chapter_light_item(pz *P, lz_light *l, const pz_tok *t)
+int lz_pov_chapter_light_item(lz_pov *P, lz_light *l, const lz_pov_tok *t)
 {
     if (t->type == TK_KW && t->kw == KW_ambient) {
-        l->ambient = pz_round_rgb(pz_colour(P));
+        l->ambient = lz_pov_round_rgb(lz_pov_colour(P));
         return 1;
     }
     if (t->type != TK_IDENT)
         return 0;
     if (tok_is(t, "attenuation")) {
-        pz_tok k = *pz_next(P);
+        lz_pov_tok k = *lz_pov_next(P);
         if (tok_is(&k, "none")) {
             l->atten_kind = 0;
         } else if (tok_is(&k, "inverse_square")) {
             l->atten_kind = 1;
         } else if (tok_is(&k, "quadratic")) {
             l->atten_kind = 2;
-            l->c1 = pz_float(P);
-            pz_accept(P, ',');
-            l->c2 = pz_float(P);
-            pz_accept(P, ',');
-            l->c3 = pz_float(P);
+            l->c1 = lz_pov_float(P);
+            lz_pov_accept(P, ',');
+            l->c2 = lz_pov_float(P);
+            lz_pov_accept(P, ',');
+            l->c3 = lz_pov_float(P);
         } else {
-            pz_fatal_at(P, &k, "expected none, inverse_square or quadratic after 'attenuation'");
+            lz_pov_fatal_at(P, &k, "expected none, inverse_square or quadratic after 'attenuation'");
         }
     } else if (tok_is(t, "spot_exponent")) {
         l->chapter_spot = 1;
-        l->spot_exponent = pz_float(P);
+        l->spot_exponent = lz_pov_float(P);
         if (l->spot_cutoff_deg == 0.0)
             l->spot_cutoff_deg = 90.0;
     } else if (tok_is(t, "spot_cutoff")) {
-        pz_tok at = *pz_peek(P);
-        double g = pz_float(P);
+        lz_pov_tok at = *lz_pov_peek(P);
+        double g = lz_pov_float(P);
         if (!(g >= 0.0 && g <= 90.0))
-            pz_fatal_at(P, &at, "spot_cutoff must lie between 0 and 90 degrees");
+            lz_pov_fatal_at(P, &at, "spot_cutoff must lie between 0 and 90 degrees");
         l->chapter_spot = 1;
         l->spot_cutoff_deg = g;
     } else if (tok_is(t, "distant")) {
@@ -166,30 +166,30 @@ int pz_chapter_light_item(pz *P, lz_light *l, const pz_tok *t)
         if (l->kind == LZ_LIGHT_POINT)
             l->kind = LZ_LIGHT_PARALLEL;
     } else if (tok_is(t, "area_samples")) {
-        pz_tok at = *pz_peek(P);
-        double n = pz_float(P);
+        lz_pov_tok at = *lz_pov_peek(P);
+        double n = lz_pov_float(P);
         if (!(n >= 1.0 && n <= 65536.0))
-            pz_fatal_at(P, &at, "area_samples must lie between 1 and 65536");
+            lz_pov_fatal_at(P, &at, "area_samples must lie between 1 and 65536");
         l->area_samples = (int)n;
     } else if (tok_is(t, "area_seed")) {
-        l->area_seed = (uint32_t)(int64_t)pz_float(P);
+        l->area_seed = (uint32_t)(int64_t)lz_pov_float(P);
     } else {
         return 0;
     }
     return 1;
 }
 
-void pz_chapter_light_done(pz *P, lz_light *l, const pz_tok *at)
+void lz_pov_chapter_light_done(lz_pov *P, lz_light *l, const lz_pov_tok *at)
 {
     if (l->chapter_spot && l->kind == LZ_LIGHT_SPOT) {
-        pz_warn_at(P, at, LUZ_SEVERITY_WARNING,
+        lz_pov_warn_at(P, at, LUZ_SEVERITY_WARNING,
                    "spot_exponent/spot_cutoff replace 'spotlight' (its radius, falloff and "
                    "tightness are ignored)");
         l->kind = l->parallel ? LZ_LIGHT_PARALLEL : LZ_LIGHT_POINT;
     }
     if (l->distant) {
         if (l->atten_kind != 0 || l->fade_power > 0.0 || l->area)
-            pz_warn_at(P, at, LUZ_SEVERITY_WARNING,
+            lz_pov_warn_at(P, at, LUZ_SEVERITY_WARNING,
                        "a distant light has constant luminance: attenuation, fade and "
                        "area_light are ignored");
         l->atten_kind = 0;
@@ -198,40 +198,40 @@ void pz_chapter_light_done(pz *P, lz_light *l, const pz_tok *at)
         l->kind = LZ_LIGHT_PARALLEL;
     }
     if (l->area_samples > 0 && !l->area)
-        pz_warn_at(P, at, LUZ_SEVERITY_WARNING, "area_samples without area_light has no effect");
+        lz_pov_warn_at(P, at, LUZ_SEVERITY_WARNING, "area_samples without area_light has no effect");
 }
 
-int pz_chapter_mesh_item(pz *P, pz_obj *ob)
+int lz_pov_chapter_mesh_item(lz_pov *P, lz_pov_obj *ob)
 {
     static const char *const modes[] = { "pov", "flat", "gouraud", "phong" };
-    pz_tok t = *pz_peek(P);
+    lz_pov_tok t = *lz_pov_peek(P);
     if (t.type != TK_IDENT || ob->kind != PO_SHAPE || ob->o.shape != LZ_SHAPE_MESH ||
         !ob->o.u.mesh.mesh)
         return 0;
     lz_mesh *m = ob->o.u.mesh.mesh;
     if (tok_is(&t, "tonalization")) {
-        pz_next(P);
-        pz_tok k = *pz_next(P);
+        lz_pov_next(P);
+        lz_pov_tok k = *lz_pov_next(P);
         for (int i = 0; i < 4; i++)
             if (tok_is(&k, modes[i])) {
                 m->tonal = i;
                 return 1;
             }
-        pz_fatal_at(P, &k, "expected pov, flat, gouraud or phong after 'tonalization'");
+        lz_pov_fatal_at(P, &k, "expected pov, flat, gouraud or phong after 'tonalization'");
     }
     if (tok_is(&t, "crease_angle")) {
-        pz_next(P);
-        pz_tok at = *pz_peek(P);
-        double a = pz_float(P);
+        lz_pov_next(P);
+        lz_pov_tok at = *lz_pov_peek(P);
+        double a = lz_pov_float(P);
         if (!(a >= 0.0 && a <= 180.0))
-            pz_fatal_at(P, &at, "crease_angle must lie between 0 and 180 degrees");
+            lz_pov_fatal_at(P, &at, "crease_angle must lie between 0 and 180 degrees");
         m->crease_deg = a > 0.0 ? a : 1e-9; /* 0 stays distinct from "not given" */
         return 1;
     }
     return 0;
 }
 
-void pz_chapter_mesh_done(pz *P, pz_obj *ob, const pz_tok *kw)
+void lz_pov_chapter_mesh_done(lz_pov *P, lz_pov_obj *ob, const lz_pov_tok *kw)
 {
     if (ob->kind != PO_SHAPE || ob->o.shape != LZ_SHAPE_MESH || !ob->o.u.mesh.mesh)
         return;
@@ -243,20 +243,20 @@ void pz_chapter_mesh_done(pz *P, pz_obj *ob, const pz_tok *kw)
     int has_normals = m->normals && m->ntris_idx;
     if ((m->tonal == LZ_TONAL_GOURAUD || m->tonal == LZ_TONAL_PHONG) && !has_normals &&
         !lz_chapter_mesh_normals(m, m->crease_deg))
-        pz_fatal_at(P, kw, "out of memory for the mesh's vertex normals");
+        lz_pov_fatal_at(P, kw, "out of memory for the mesh's vertex normals");
 }
 
-int pz_chapter_torus_params(pz *P, pz_obj *ob)
+int lz_pov_chapter_torus_params(lz_pov *P, lz_pov_obj *ob)
 {
     lz_object *o = &ob->o;
     o->shape = LZ_SHAPE_TORUS;
-    pz_tok at = *pz_peek(P);
-    o->u.torus.major = pz_float(P);
-    pz_accept(P, ',');
-    o->u.torus.minor = pz_float(P);
+    lz_pov_tok at = *lz_pov_peek(P);
+    o->u.torus.major = lz_pov_float(P);
+    lz_pov_accept(P, ',');
+    o->u.torus.minor = lz_pov_float(P);
     if (!(o->u.torus.minor > 0.0) || !(o->u.torus.major >= 0.0))
-        pz_fatal_at(P, &at, "torus radii must be positive (major >= 0, minor > 0)");
-    if (pz_accept_kw(P, KW_sturm))
+        lz_pov_fatal_at(P, &at, "torus radii must be positive (major >= 0, minor > 0)");
+    if (lz_pov_accept_kw(P, KW_sturm))
         o->u.torus.sturm = 1;
     /* POV-Ray keeps the torus in its own space: an identity transform is still one. */
     return 1;
@@ -265,14 +265,14 @@ int pz_chapter_torus_params(pz *P, pz_obj *ob)
 /* ---- functions and isosurfaces ---- */
 
 typedef struct fn_build {
-    pz *P;
+    lz_pov *P;
     lz_fn *f;
     int sp, maxsp;
     const char *param[3];
     int paramlen[3];
 } fn_build;
 
-static void *grow_arr(pz *P, void *p, int *cap, int need, size_t elem)
+static void *grow_arr(lz_pov *P, void *p, int *cap, int need, size_t elem)
 {
     if (need <= *cap)
         return p;
@@ -281,7 +281,7 @@ static void *grow_arr(pz *P, void *p, int *cap, int need, size_t elem)
         nc *= 2;
     void *q = lz_scene_alloc(P->scene, (size_t)nc * elem);
     if (!q)
-        pz_fatal_at(P, NULL, "out of memory for a function");
+        lz_pov_fatal_at(P, NULL, "out of memory for a function");
     if (p)
         memcpy(q, p, (size_t)*cap * elem); /* the old block stays in the scene pool */
     *cap = nc;
@@ -331,18 +331,18 @@ static const fn_name fn_names[] = {
 };
 
 /* ( arg, arg ... ): returns the count. */
-static int fn_args(fn_build *b, const pz_tok *name)
+static int fn_args(fn_build *b, const lz_pov_tok *name)
 {
-    pz_expect(b->P, '(', "after the function name");
+    lz_pov_expect(b->P, '(', "after the function name");
     int n = 0;
-    if (!pz_accept(b->P, ')')) {
+    if (!lz_pov_accept(b->P, ')')) {
         do {
             fn_expr(b);
             n++;
-        } while (pz_accept(b->P, ','));
-        pz_tok t = *pz_next(b->P);
+        } while (lz_pov_accept(b->P, ','));
+        lz_pov_tok t = *lz_pov_next(b->P);
         if (t.type != ')')
-            pz_fatal_at(b->P, &t, "expected ')' closing the arguments of '%.*s'", name->len,
+            lz_pov_fatal_at(b->P, &t, "expected ')' closing the arguments of '%.*s'", name->len,
                         name->s);
     }
     return n;
@@ -350,17 +350,17 @@ static int fn_args(fn_build *b, const pz_tok *name)
 
 static void fn_primary(fn_build *b)
 {
-    pz *P = b->P;
-    pz_tok t = *pz_next(P);
+    lz_pov *P = b->P;
+    lz_pov_tok t = *lz_pov_next(P);
     if (t.type == TK_NUM) {
         emit_const(b, t.num);
         return;
     }
     if (t.type == '(') {
         fn_expr(b);
-        pz_tok c = *pz_next(P);
+        lz_pov_tok c = *lz_pov_next(P);
         if (c.type != ')')
-            pz_fatal_at(P, &c, "expected ')' in the function");
+            lz_pov_fatal_at(P, &c, "expected ')' in the function");
         return;
     }
     if (t.type == TK_IDENT || t.type == TK_KW) {
@@ -379,23 +379,23 @@ static void fn_primary(fn_build *b)
             int n = fn_args(b, &t), want = fn_names[i].nargs;
             if (want == -1) { /* min, max: two or more */
                 if (n < 2)
-                    pz_fatal_at(P, &t, "'%s' needs at least two arguments", fn_names[i].name);
+                    lz_pov_fatal_at(P, &t, "'%s' needs at least two arguments", fn_names[i].name);
                 for (int k = 1; k < n; k++)
                     emit(b, fn_names[i].op, 0, 2, 1);
             } else if (want == -2) { /* select: 3 or 4 */
                 if (n != 3 && n != 4)
-                    pz_fatal_at(P, &t, "'select' needs 3 or 4 arguments");
+                    lz_pov_fatal_at(P, &t, "'select' needs 3 or 4 arguments");
                 emit(b, n == 3 ? LZ_FN_SELECT3 : LZ_FN_SELECT4, 0, n, 1);
             } else {
                 if (n != want)
-                    pz_fatal_at(P, &t, "'%s' needs %d argument%s", fn_names[i].name, want,
+                    lz_pov_fatal_at(P, &t, "'%s' needs %d argument%s", fn_names[i].name, want,
                                 want > 1 ? "s" : "");
                 emit(b, fn_names[i].op, 0, want, 1);
             }
             return;
         }
         if (t.type == TK_IDENT) {
-            pz_sym *s = pz_lookup(P, t.s, t.len);
+            lz_pov_sym *s = lz_pov_lookup(P, t.s, t.len);
             if (s && s->val.type == PV_NUM && s->val.n == 1) {
                 emit_const(b, s->val.v[0]);
                 return;
@@ -405,7 +405,7 @@ static void fn_primary(fn_build *b)
                 for (; n < 3; n++)
                     emit_const(b, 0.0); /* missing arguments are 0 */
                 if (n > 3)
-                    pz_fatal_at(P, &t, "luz's functions take at most 3 arguments");
+                    lz_pov_fatal_at(P, &t, "luz's functions take at most 3 arguments");
                 lz_fn *f = b->f;
                 f->calls = grow_arr(P, (void *)f->calls, &f->capcalls, f->ncalls + 1,
                                     sizeof(const lz_fn *));
@@ -416,17 +416,17 @@ static void fn_primary(fn_build *b)
         }
     }
     char buf[64];
-    pz_fatal_at(P, &t, "unexpected %s in a function", pz_tok_desc(P, &t, buf, sizeof buf));
+    lz_pov_fatal_at(P, &t, "unexpected %s in a function", lz_pov_tok_desc(P, &t, buf, sizeof buf));
 }
 
 static void fn_unary(fn_build *b)
 {
-    if (pz_accept(b->P, '-')) {
+    if (lz_pov_accept(b->P, '-')) {
         fn_unary(b);
         emit(b, LZ_FN_NEG, 0, 1, 1);
-    } else if (pz_accept(b->P, '+')) {
+    } else if (lz_pov_accept(b->P, '+')) {
         fn_unary(b);
-    } else if (pz_accept(b->P, '!')) {
+    } else if (lz_pov_accept(b->P, '!')) {
         fn_unary(b);
         emit(b, LZ_FN_NOT, 0, 1, 1);
     } else {
@@ -437,7 +437,7 @@ static void fn_unary(fn_build *b)
 static void fn_power(fn_build *b)
 {
     fn_unary(b);
-    while (pz_accept(b->P, '^')) {
+    while (lz_pov_accept(b->P, '^')) {
         fn_unary(b);
         emit(b, LZ_FN_POW, 0, 2, 1);
     }
@@ -447,10 +447,10 @@ static void fn_term(fn_build *b)
 {
     fn_power(b);
     for (;;) {
-        if (pz_accept(b->P, '*')) {
+        if (lz_pov_accept(b->P, '*')) {
             fn_power(b);
             emit(b, LZ_FN_MUL, 0, 2, 1);
-        } else if (pz_accept(b->P, '/')) {
+        } else if (lz_pov_accept(b->P, '/')) {
             fn_power(b);
             emit(b, LZ_FN_DIV, 0, 2, 1);
         } else {
@@ -463,10 +463,10 @@ static void fn_sum(fn_build *b)
 {
     fn_term(b);
     for (;;) {
-        if (pz_accept(b->P, '+')) {
+        if (lz_pov_accept(b->P, '+')) {
             fn_term(b);
             emit(b, LZ_FN_ADD, 0, 2, 1);
-        } else if (pz_accept(b->P, '-')) {
+        } else if (lz_pov_accept(b->P, '-')) {
             fn_term(b);
             emit(b, LZ_FN_SUB, 0, 2, 1);
         } else {
@@ -480,7 +480,7 @@ static void fn_compare(fn_build *b)
     fn_sum(b);
     for (;;) {
         int op;
-        const pz_tok *t = pz_peek(b->P);
+        const lz_pov_tok *t = lz_pov_peek(b->P);
         switch (t->type) {
         case '<': op = LZ_FN_LT; break;
         case '>': op = LZ_FN_GT; break;
@@ -490,7 +490,7 @@ static void fn_compare(fn_build *b)
         case TK_NE: op = LZ_FN_NE; break;
         default: return;
         }
-        pz_next(b->P);
+        lz_pov_next(b->P);
         fn_sum(b);
         emit(b, op, 0, 2, 1);
     }
@@ -500,10 +500,10 @@ static void fn_logic(fn_build *b)
 {
     fn_compare(b);
     for (;;) {
-        if (pz_accept(b->P, '&')) {
+        if (lz_pov_accept(b->P, '&')) {
             fn_compare(b);
             emit(b, LZ_FN_AND, 0, 2, 1);
-        } else if (pz_accept(b->P, '|')) {
+        } else if (lz_pov_accept(b->P, '|')) {
             fn_compare(b);
             emit(b, LZ_FN_OR, 0, 2, 1);
         } else {
@@ -515,85 +515,85 @@ static void fn_logic(fn_build *b)
 static void fn_expr(fn_build *b)
 {
     if (++b->P->depth > 200)
-        pz_fatal_at(b->P, pz_peek(b->P), "function nested too deeply");
+        lz_pov_fatal_at(b->P, lz_pov_peek(b->P), "function nested too deeply");
     fn_logic(b);
-    if (pz_accept(b->P, '?')) {
+    if (lz_pov_accept(b->P, '?')) {
         fn_expr(b);
-        pz_expect(b->P, ':', "in c ? a : b");
+        lz_pov_expect(b->P, ':', "in c ? a : b");
         fn_expr(b);
         emit(b, LZ_FN_COND, 0, 3, 1);
     }
     b->P->depth--;
 }
 
-int pz_chapter_function_start(const pz_tok *t) { return tok_is(t, "function"); }
+int lz_pov_chapter_function_start(const lz_pov_tok *t) { return tok_is(t, "function"); }
 
-const lz_fn *pz_chapter_function(pz *P)
+const lz_fn *lz_pov_chapter_function(lz_pov *P)
 {
     fn_build b;
     memset(&b, 0, sizeof b);
     b.P = P;
     b.f = lz_scene_alloc(P->scene, sizeof *b.f);
     if (!b.f)
-        pz_fatal_at(P, NULL, "out of memory for a function");
+        lz_pov_fatal_at(P, NULL, "out of memory for a function");
     static const char *const xyz[3] = { "x", "y", "z" };
-    if (pz_accept(P, '(')) {
+    if (lz_pov_accept(P, '(')) {
         int n = 0;
         do {
-            pz_tok t = *pz_next(P);
+            lz_pov_tok t = *lz_pov_next(P);
             if ((t.type != TK_IDENT && t.type != TK_KW) || n == 3)
-                pz_fatal_at(P, &t, "expected up to three parameter names");
-            b.param[n] = pz_strndup(P, t.s, (size_t)t.len);
+                lz_pov_fatal_at(P, &t, "expected up to three parameter names");
+            b.param[n] = lz_pov_strndup(P, t.s, (size_t)t.len);
             b.paramlen[n++] = t.len;
-        } while (pz_accept(P, ','));
-        pz_expect(P, ')', "after the function's parameters");
+        } while (lz_pov_accept(P, ','));
+        lz_pov_expect(P, ')', "after the function's parameters");
     } else {
         for (int i = 0; i < 3; i++) {
             b.param[i] = xyz[i];
             b.paramlen[i] = 1;
         }
     }
-    pz_tok open = *pz_expect(P, '{', "after 'function'");
+    lz_pov_tok open = *lz_pov_expect(P, '{', "after 'function'");
     fn_expr(&b);
-    pz_close(P, &open, "function");
+    lz_pov_close(P, &open, "function");
     if (b.maxsp > LZ_FN_STACK)
-        pz_fatal_at(P, &open, "function too deeply nested for luz (stack of %d)", LZ_FN_STACK);
+        lz_pov_fatal_at(P, &open, "function too deeply nested for luz (stack of %d)", LZ_FN_STACK);
     b.f->depth = b.maxsp;
     return b.f;
 }
 
 /* contained_by { box { a, b } | sphere { c, r } } */
-static void contained_by(pz *P, lz_iso *iso)
+static void contained_by(lz_pov *P, lz_iso *iso)
 {
-    pz_tok open = *pz_expect(P, '{', "after 'contained_by'");
-    pz_tok k = *pz_next(P);
-    pz_tok o2 = *pz_expect(P, '{', "after the container shape");
+    lz_pov_tok open = *lz_pov_expect(P, '{', "after 'contained_by'");
+    lz_pov_tok k = *lz_pov_next(P);
+    lz_pov_tok o2 = *lz_pov_expect(P, '{', "after the container shape");
     if (k.type == TK_KW && k.kw == KW_box) {
-        lz_vec3 a = pz_vector(P);
-        pz_accept(P, ',');
-        lz_vec3 c = pz_vector(P);
+        lz_vec3 a = lz_pov_vector(P);
+        lz_pov_accept(P, ',');
+        lz_vec3 c = lz_pov_vector(P);
         iso->container = 0;
         iso->lo = v3_min(a, c);
         iso->hi = v3_max(a, c);
     } else if (k.type == TK_KW && k.kw == KW_sphere) {
         iso->container = 1;
-        iso->centre = pz_vector(P);
-        pz_accept(P, ',');
-        iso->radius = fabs(pz_float(P));
+        iso->centre = lz_pov_vector(P);
+        lz_pov_accept(P, ',');
+        iso->radius = fabs(lz_pov_float(P));
     } else {
-        pz_fatal_at(P, &k, "contained_by takes a box or a sphere");
+        lz_pov_fatal_at(P, &k, "contained_by takes a box or a sphere");
     }
-    pz_close(P, &o2, "container");
-    pz_close(P, &open, "contained_by");
+    lz_pov_close(P, &o2, "container");
+    lz_pov_close(P, &open, "contained_by");
 }
 
-pz_obj *pz_chapter_parse_isosurface(pz *P, const pz_tok *kw)
+lz_pov_obj *lz_pov_chapter_parse_isosurface(lz_pov *P, const lz_pov_tok *kw)
 {
-    pz_tok open = *pz_expect(P, '{', "after 'isosurface'");
-    pz_obj *ob = pz_new_obj(P, PO_SHAPE, kw);
+    lz_pov_tok open = *lz_pov_expect(P, '{', "after 'isosurface'");
+    lz_pov_obj *ob = lz_pov_new_obj(P, PO_SHAPE, kw);
     lz_iso *iso = lz_scene_alloc(P->scene, sizeof *iso);
     if (!iso)
-        pz_fatal_at(P, kw, "out of memory");
+        lz_pov_fatal_at(P, kw, "out of memory");
     /* POV-Ray's defaults: box { -1, 1 }, threshold 0, accuracy 0.001, max_gradient 1.1 */
     iso->lo = v3(-1, -1, -1);
     iso->hi = v3(1, 1, 1);
@@ -602,52 +602,52 @@ pz_obj *pz_chapter_parse_isosurface(pz *P, const pz_tok *kw)
     ob->o.shape = LZ_SHAPE_ISOSURFACE;
     ob->o.u.iso.iso = iso;
     for (;;) {
-        pz_tok t = *pz_peek(P);
+        lz_pov_tok t = *lz_pov_peek(P);
         if (tok_is(&t, "function")) {
-            pz_next(P);
-            if (pz_peek(P)->type == '{') {
-                iso->fn = pz_chapter_function(P);
+            lz_pov_next(P);
+            if (lz_pov_peek(P)->type == '{') {
+                iso->fn = lz_pov_chapter_function(P);
             } else {
                 /* function { F } written as a declared function's name inside braces is handled
                  * by the expression compiler; a bare name is an error as in POV-Ray */
-                pz_fatal_at(P, &t, "expected '{' after 'function'");
+                lz_pov_fatal_at(P, &t, "expected '{' after 'function'");
             }
         } else if (tok_is(&t, "contained_by")) {
-            pz_next(P);
+            lz_pov_next(P);
             contained_by(P, iso);
         } else if (tok_is(&t, "threshold")) {
-            pz_next(P);
-            iso->threshold = pz_float(P);
+            lz_pov_next(P);
+            iso->threshold = lz_pov_float(P);
         } else if (tok_is(&t, "accuracy")) {
-            pz_next(P);
-            pz_tok at = *pz_peek(P);
-            iso->accuracy = pz_float(P);
+            lz_pov_next(P);
+            lz_pov_tok at = *lz_pov_peek(P);
+            iso->accuracy = lz_pov_float(P);
             if (!(iso->accuracy > 0.0))
-                pz_fatal_at(P, &at, "accuracy must be positive");
+                lz_pov_fatal_at(P, &at, "accuracy must be positive");
         } else if (tok_is(&t, "max_gradient")) {
-            pz_next(P);
-            pz_tok at = *pz_peek(P);
-            iso->max_gradient = pz_float(P);
+            lz_pov_next(P);
+            lz_pov_tok at = *lz_pov_peek(P);
+            iso->max_gradient = lz_pov_float(P);
             if (!(iso->max_gradient > 0.0))
-                pz_fatal_at(P, &at, "max_gradient must be positive");
+                lz_pov_fatal_at(P, &at, "max_gradient must be positive");
         } else if (t.type == TK_KW && t.kw == KW_open) {
-            pz_next(P);
+            lz_pov_next(P);
             iso->open = 1;
         } else if (tok_is(&t, "evaluate") || tok_is(&t, "max_trace")) {
-            pz_next(P); /* POV-Ray's adaptive-gradient and root-count hints: not used */
-            pz_warn_at(P, &t, LUZ_SEVERITY_WARNING, "'%.*s' is ignored by luz", t.len, t.s);
-            pz_float(P);
-            while (pz_accept(P, ','))
-                pz_float(P);
+            lz_pov_next(P); /* POV-Ray's adaptive-gradient and root-count hints: not used */
+            lz_pov_warn_at(P, &t, LUZ_SEVERITY_WARNING, "'%.*s' is ignored by luz", t.len, t.s);
+            lz_pov_float(P);
+            while (lz_pov_accept(P, ','))
+                lz_pov_float(P);
         } else if (tok_is(&t, "all_intersections")) {
-            pz_next(P);
+            lz_pov_next(P);
         } else {
             break;
         }
     }
     if (!iso->fn)
-        pz_fatal_at(P, kw, "isosurface needs a function { ... }");
-    pz_object_mods(P, ob);
-    pz_close(P, &open, "isosurface");
+        lz_pov_fatal_at(P, kw, "isosurface needs a function { ... }");
+    lz_pov_object_mods(P, ob);
+    lz_pov_close(P, &open, "isosurface");
     return ob;
 }

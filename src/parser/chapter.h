@@ -37,28 +37,28 @@
 #include "parser/pstate.h"
 
 /* 1 if t is one of the chapter's finish words (so not a declared finish's name). */
-int pz_chapter_finish_word(const pz_tok *t);
+int lz_pov_chapter_finish_word(const lz_pov_tok *t);
 /* t: the peeked token in a finish body; takes it and its values and returns 1 if it is a chapter word. */
-int pz_chapter_finish_item(pz *P, lz_finish *f, const pz_tok *t);
+int lz_pov_chapter_finish_item(lz_pov *P, lz_finish *f, const lz_pov_tok *t);
 /* After a finish body: derived values and the [0,1] warnings, reported at `at`. */
-void pz_chapter_finish_done(pz *P, lz_finish *f, const pz_tok *at);
+void lz_pov_chapter_finish_done(lz_pov *P, lz_finish *f, const lz_pov_tok *at);
 /* t: the token just taken in a light_source; returns 1 if it was a chapter word (values taken). */
-int pz_chapter_light_item(pz *P, lz_light *l, const pz_tok *t);
+int lz_pov_chapter_light_item(lz_pov *P, lz_light *l, const lz_pov_tok *t);
 /* After a light_source body: consistency of the chapter settings. */
-void pz_chapter_light_done(pz *P, lz_light *l, const pz_tok *at);
+void lz_pov_chapter_light_done(lz_pov *P, lz_light *l, const lz_pov_tok *at);
 /* In a mesh or mesh2 after its triangles: takes one chapter word and its value (1), or nothing (0). */
-int pz_chapter_mesh_item(pz *P, pz_obj *ob);
+int lz_pov_chapter_mesh_item(lz_pov *P, lz_pov_obj *ob);
 /* After a mesh body: computed vertex normals for gouraud / phong meshes without normals. */
-void pz_chapter_mesh_done(pz *P, pz_obj *ob, const pz_tok *kw);
+void lz_pov_chapter_mesh_done(lz_pov *P, lz_pov_obj *ob, const lz_pov_tok *kw);
 
 /* torus { R, r [sturm] ... }: the parameters after the '{' (the torus is luz's, issue 5). */
-int pz_chapter_torus_params(pz *P, pz_obj *ob);
+int lz_pov_chapter_torus_params(lz_pov *P, lz_pov_obj *ob);
 
 /* isosurface { function { ... } contained_by { box | sphere } threshold accuracy max_gradient open }. */
-pz_obj *pz_chapter_parse_isosurface(pz *P, const pz_tok *kw);
+lz_pov_obj *lz_pov_chapter_parse_isosurface(lz_pov *P, const lz_pov_tok *kw);
 /* 1 if t is the word `function` (a POV-Ray keyword luz leaves to this file). */
-int pz_chapter_function_start(const pz_tok *t);
+int lz_pov_chapter_function_start(const lz_pov_tok *t);
 /* After `function`: [ (a, b, c) ] { expression }: compiled, stored in the scene. */
-const struct lz_fn *pz_chapter_function(pz *P);
+const struct lz_fn *lz_pov_chapter_function(lz_pov *P);
 
 #endif

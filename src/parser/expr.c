@@ -20,12 +20,12 @@
 #define M_PI 3.14159265358979323846
 #endif
 
-static pz_value parse_cond(pz *P);
-static pz_value parse_add(pz *P);
+static lz_pov_value parse_cond(lz_pov *P);
+static lz_pov_value parse_add(lz_pov *P);
 
-static pz_value num1(double f)
+static lz_pov_value num1(double f)
 {
-    pz_value v;
+    lz_pov_value v;
     memset(&v, 0, sizeof v);
     v.type = PV_NUM;
     v.n = 1;
@@ -33,9 +33,9 @@ static pz_value num1(double f)
     return v;
 }
 
-static pz_value numv(int n, double a, double b, double c, double d, double e)
+static lz_pov_value numv(int n, double a, double b, double c, double d, double e)
 {
-    pz_value v = num1(a);
+    lz_pov_value v = num1(a);
     v.n = n;
     v.v[1] = b;
     v.v[2] = c;
@@ -45,7 +45,7 @@ static pz_value numv(int n, double a, double b, double c, double d, double e)
 }
 
 /* POV-Ray's promotion: a float fills every component, a vector is padded with 0. */
-static void promote(pz_value *a, int n)
+static void promote(lz_pov_value *a, int n)
 {
     if (a->n >= n)
         return;
@@ -58,76 +58,76 @@ static void promote(pz_value *a, int n)
     a->n = n;
 }
 
-static void need_num(pz *P, const pz_value *v, const pz_tok *at)
+static void need_num(lz_pov *P, const lz_pov_value *v, const lz_pov_tok *at)
 {
     if (v->type != PV_NUM)
-        pz_fatal_at(P, at, "expected a float or vector expression");
+        lz_pov_fatal_at(P, at, "expected a float or vector expression");
 }
 
 static int ftoi(double f) { return f > 2e9 ? 2000000000 : f < -2e9 ? -2000000000 : (int)f; }
 
 /* ---- function arguments ---- */
 
-static int args(pz *P, pz_value *out, int max, const char *fname)
+static int args(lz_pov *P, lz_pov_value *out, int max, const char *fname)
 {
-    pz_expect(P, '(', fname);
+    lz_pov_expect(P, '(', fname);
     int n = 0;
-    if (pz_accept(P, ')'))
+    if (lz_pov_accept(P, ')'))
         return 0;
     for (;;) {
-        pz_tok at = *pz_peek(P);
-        pz_value v = parse_cond(P);
+        lz_pov_tok at = *lz_pov_peek(P);
+        lz_pov_value v = parse_cond(P);
         need_num(P, &v, &at);
         if (n >= max)
-            pz_fatal_at(P, &at, "too many arguments %s", fname);
+            lz_pov_fatal_at(P, &at, "too many arguments %s", fname);
         out[n++] = v;
-        const pz_tok *t = pz_next(P);
+        const lz_pov_tok *t = lz_pov_next(P);
         if (t->type == ')')
             return n;
         if (t->type != ',') {
             char b[64];
-            pz_fatal_at(P, t, "expected ',' or ')' in the arguments %s, found %s", fname,
-                        pz_tok_desc(P, t, b, sizeof b));
+            lz_pov_fatal_at(P, t, "expected ',' or ')' in the arguments %s, found %s", fname,
+                        lz_pov_tok_desc(P, t, b, sizeof b));
         }
     }
 }
 
-static void want_args(pz *P, const pz_tok *f, int got, int lo, int hi)
+static void want_args(lz_pov *P, const lz_pov_tok *f, int got, int lo, int hi)
 {
     if (got < lo || got > hi) {
         if (lo == hi)
-            pz_fatal_at(P, f, "'%.*s' takes %d argument%s, %d given", f->len, f->s, lo,
+            lz_pov_fatal_at(P, f, "'%.*s' takes %d argument%s, %d given", f->len, f->s, lo,
                         lo == 1 ? "" : "s", got);
-        pz_fatal_at(P, f, "'%.*s' takes %d to %d arguments, %d given", f->len, f->s, lo, hi, got);
+        lz_pov_fatal_at(P, f, "'%.*s' takes %d to %d arguments, %d given", f->len, f->s, lo, hi, got);
     }
 }
 
-static lz_vec3 as_vec(pz_value v)
+static lz_vec3 as_vec(lz_pov_value v)
 {
     promote(&v, 3);
     return v3(v.v[0], v.v[1], v.v[2]);
 }
 
-static pz_value from_vec(lz_vec3 a) { return numv(3, a.x, a.y, a.z, 0, 0); }
+static lz_pov_value from_vec(lz_vec3 a) { return numv(3, a.x, a.y, a.z, 0, 0); }
 
-static double f_float(pz *P, const pz_tok *f, int lo, int hi, double *a)
+static double f_float(lz_pov *P, const lz_pov_tok *f, int lo, int hi, double *a)
 {
-    pz_value v[8];
+    lz_pov_value v[8];
     char ctx[48];
     snprintf(ctx, sizeof ctx, "of '%.*s'", f->len > 20 ? 20 : f->len, f->s);
     int n = args(P, v, 8, ctx);
     want_args(P, f, n, lo, hi);
     for (int i = 0; i < n; i++) {
         if (v[i].n != 1)
-            pz_fatal_at(P, f, "'%.*s' expects float arguments", f->len, f->s);
+            lz_pov_fatal_at(P, f, "'%.*s' expects float arguments", f->len, f->s);
         a[i] = v[i].v[0];
     }
     return n;
 }
 
-static pz_value vector_func(pz *P, const pz_tok *f)
+static lz_pov_value vector_func(lz_pov *P, const lz_pov_tok *f)
 {
-    pz_value v[3];
+    lz_pov_value v[3];
     char ctx[48];
     snprintf(ctx, sizeof ctx, "of '%.*s'", f->len, f->s);
     int n = args(P, v, 3, ctx);
@@ -140,7 +140,7 @@ static pz_value vector_func(pz *P, const pz_tok *f)
         lz_vec3 a = as_vec(v[0]);
         double l = v3_len(a);
         if (l == 0)
-            pz_fatal_at(P, f, "vnormalize of a zero-length vector");
+            lz_pov_fatal_at(P, f, "vnormalize of a zero-length vector");
         return from_vec(v3_scale(a, 1.0 / l));
     }
     case KW_vdot:
@@ -158,7 +158,7 @@ static pz_value vector_func(pz *P, const pz_tok *f)
         want_args(P, f, n, 3, 3);
         lz_vec3 p = as_vec(v[0]), k = as_vec(v[1]);
         if (v3_len(k) == 0)
-            pz_fatal_at(P, f, "vaxis_rotate about a zero-length axis");
+            lz_pov_fatal_at(P, f, "vaxis_rotate about a zero-length axis");
         k = v3_norm(k);
         double a = v[2].v[0] * M_PI / 180.0, c = cos(a), s = sin(a);
         lz_vec3 r = v3_add(v3_add(v3_scale(p, c), v3_scale(v3_cross(k, p), s)),
@@ -168,7 +168,7 @@ static pz_value vector_func(pz *P, const pz_tok *f)
     }
 }
 
-static pz_value float_func(pz *P, const pz_tok *f)
+static lz_pov_value float_func(lz_pov *P, const lz_pov_tok *f)
 {
     double a[8];
     int kw = f->kw;
@@ -201,7 +201,7 @@ static pz_value float_func(pz *P, const pz_tok *f)
     case KW_div:
         f_float(P, f, 2, 2, a);
         if (a[1] == 0)
-            pz_fatal_at(P, f, "division by zero in div()");
+            lz_pov_fatal_at(P, f, "division by zero in div()");
         return num1(trunc(a[0] / a[1]));
     case KW_bitwise_and: f_float(P, f, 2, 2, a); return num1(ftoi(a[0]) & ftoi(a[1]));
     case KW_bitwise_or: f_float(P, f, 2, 2, a); return num1(ftoi(a[0]) | ftoi(a[1]));
@@ -210,7 +210,7 @@ static pz_value float_func(pz *P, const pz_tok *f)
         f_float(P, f, 1, 1, a);
         if (P->nstreams == P->capstreams) {
             int ncap = P->capstreams ? P->capstreams * 2 : 8;
-            uint32_t *n = pz_alloc(P, (size_t)ncap * sizeof *n);
+            uint32_t *n = lz_pov_alloc(P, (size_t)ncap * sizeof *n);
             if (P->nstreams)
                 memcpy(n, P->streams, (size_t)P->nstreams * sizeof *n);
             P->streams = n;
@@ -224,7 +224,7 @@ static pz_value float_func(pz *P, const pz_tok *f)
         f_float(P, f, 1, 1, a);
         int i = ftoi(a[0]);
         if (i < 0 || i >= P->nstreams)
-            pz_fatal_at(P, f, "rand(): %d is not a random stream from seed()", i);
+            lz_pov_fatal_at(P, f, "rand(): %d is not a random stream from seed()", i);
         P->streams[i] = P->streams[i] * 1812433253u + 12345u;
         return num1((double)P->streams[i] / 4294967295.0);
     }
@@ -241,13 +241,13 @@ static pz_value float_func(pz *P, const pz_tok *f)
 }
 
 /* select(a, b, c): a < 0 ? b : c;  select(a, b, c, d): a < 0 ? b : a = 0 ? c : d */
-static pz_value select_func(pz *P, const pz_tok *f)
+static lz_pov_value select_func(lz_pov *P, const lz_pov_tok *f)
 {
-    pz_value v[4];
+    lz_pov_value v[4];
     int n = args(P, v, 4, "of 'select'");
     want_args(P, f, n, 3, 4);
     if (v[0].n != 1)
-        pz_fatal_at(P, f, "the first argument of select must be a float");
+        lz_pov_fatal_at(P, f, "the first argument of select must be a float");
     double s = v[0].v[0];
     if (n == 3)
         return s < 0 ? v[1] : v[2];
@@ -255,37 +255,37 @@ static pz_value select_func(pz *P, const pz_tok *f)
 }
 
 /* String functions that give a float. */
-static pz_value string_float_func(pz *P, const pz_tok *f)
+static lz_pov_value string_float_func(lz_pov *P, const lz_pov_tok *f)
 {
-    pz_expect(P, '(', "after the function name");
-    pz_value r = num1(0);
+    lz_pov_expect(P, '(', "after the function name");
+    lz_pov_value r = num1(0);
     if (f->kw == KW_strcmp) {
-        char *a = pz_string(P);
-        pz_expect(P, ',', "in strcmp");
-        char *b = pz_string(P);
+        char *a = lz_pov_string(P);
+        lz_pov_expect(P, ',', "in strcmp");
+        char *b = lz_pov_string(P);
         int c = strcmp(a, b);
         r = num1(c < 0 ? -1 : c > 0 ? 1 : 0);
     } else if (f->kw == KW_defined) {
         P->no_expand = 1;
-        const pz_tok *t = pz_next(P);
+        const lz_pov_tok *t = lz_pov_next(P);
         P->no_expand = 0;
-        pz_sym *s = t->type == TK_IDENT ? pz_lookup(P, t->s, t->len) : NULL;
+        lz_pov_sym *s = t->type == TK_IDENT ? lz_pov_lookup(P, t->s, t->len) : NULL;
         r = num1(s && s->val.type != PV_NONE);
     } else if (f->kw == KW_dimensions || f->kw == KW_dimension_size) {
-        pz_tok at = *pz_peek(P);
-        pz_value a = pz_rvalue(P);
+        lz_pov_tok at = *lz_pov_peek(P);
+        lz_pov_value a = lz_pov_rvalue(P);
         if (a.type != PV_ARRAY)
-            pz_fatal_at(P, &at, "'%.*s' needs an array", f->len, f->s);
-        pz_array *arr = a.ptr;
+            lz_pov_fatal_at(P, &at, "'%.*s' needs an array", f->len, f->s);
+        lz_pov_array *arr = a.ptr;
         if (f->kw == KW_dimensions) {
             r = num1(arr->ndims);
         } else {
-            pz_expect(P, ',', "in dimension_size");
-            int d = ftoi(pz_float(P));
+            lz_pov_expect(P, ',', "in dimension_size");
+            int d = ftoi(lz_pov_float(P));
             r = num1(d >= 1 && d <= arr->ndims ? arr->dims[d - 1] : 0);
         }
     } else {
-        char *s = pz_string(P);
+        char *s = lz_pov_string(P);
         if (f->kw == KW_strlen)
             r = num1((double)strlen(s));
         else if (f->kw == KW_val)
@@ -295,27 +295,27 @@ static pz_value string_float_func(pz *P, const pz_tok *f)
         else /* file_exists */
             r = num1(0);
     }
-    pz_expect(P, ')', "to end the function call");
+    lz_pov_expect(P, ')', "to end the function call");
     return r;
 }
 
 /* ---- primaries ---- */
 
-static pz_value ident_value(pz *P, const pz_tok *t)
+static lz_pov_value ident_value(lz_pov *P, const lz_pov_tok *t)
 {
-    const pz_value *v = pz_ident_lookup(P, t);
+    const lz_pov_value *v = lz_pov_ident_lookup(P, t);
     if (!v || v->type == PV_NONE) {
-        pz_error_at(P, t, "unknown identifier '%.*s'", t->len, t->s);
+        lz_pov_error_at(P, t, "unknown identifier '%.*s'", t->len, t->s);
         return num1(0);
     }
     if (v->type != PV_NUM)
-        pz_fatal_at(P, t, "wrong type: '%.*s' is not a float, vector or colour", t->len, t->s);
+        lz_pov_fatal_at(P, t, "wrong type: '%.*s' is not a float, vector or colour", t->len, t->s);
     return *v;
 }
 
-static pz_value member(pz *P, pz_value v, const pz_tok *dot)
+static lz_pov_value member(lz_pov *P, lz_pov_value v, const lz_pov_tok *dot)
 {
-    const pz_tok *m = pz_next(P);
+    const lz_pov_tok *m = lz_pov_next(P);
     int idx = -1;
     if (m->type == TK_KW) {
         switch (m->kw) {
@@ -333,53 +333,53 @@ static pz_value member(pz *P, pz_value v, const pz_tok *dot)
     }
     if (idx < 0) {
         char b[64];
-        pz_fatal_at(P, m, "expected a component name after '.', found %s",
-                    pz_tok_desc(P, m, b, sizeof b));
+        lz_pov_fatal_at(P, m, "expected a component name after '.', found %s",
+                    lz_pov_tok_desc(P, m, b, sizeof b));
     }
     if (v.n == 1) /* a float promotes */
         return v;
     if (idx >= v.n)
-        pz_fatal_at(P, dot, "the value has no component '.%.*s'", m->len, m->s);
+        lz_pov_fatal_at(P, dot, "the value has no component '.%.*s'", m->len, m->s);
     return num1(v.v[idx]);
 }
 
-static pz_value vector_literal(pz *P, const pz_tok *open)
+static lz_pov_value vector_literal(lz_pov *P, const lz_pov_tok *open)
 {
-    pz_value r = num1(0);
+    lz_pov_value r = num1(0);
     int n = 0;
     for (;;) {
-        pz_tok at = *pz_peek(P);
-        pz_value c = parse_add(P);
+        lz_pov_tok at = *lz_pov_peek(P);
+        lz_pov_value c = parse_add(P);
         need_num(P, &c, &at);
         if (c.n != 1)
-            pz_fatal_at(P, &at, "a vector component must be a float");
+            lz_pov_fatal_at(P, &at, "a vector component must be a float");
         if (n >= 5)
-            pz_fatal_at(P, &at, "a vector has at most 5 components");
+            lz_pov_fatal_at(P, &at, "a vector has at most 5 components");
         r.v[n++] = c.v[0];
-        const pz_tok *t = pz_next(P);
+        const lz_pov_tok *t = lz_pov_next(P);
         if (t->type == '>')
             break;
         if (t->type != ',') {
             char b[64];
             if (t->type == TK_EOF)
-                pz_fatal_at(P, open, "unterminated vector: this '<' is never closed");
-            pz_fatal_at(P, t, "expected ',' or '>' in the vector, found %s",
-                        pz_tok_desc(P, t, b, sizeof b));
+                lz_pov_fatal_at(P, open, "unterminated vector: this '<' is never closed");
+            lz_pov_fatal_at(P, t, "expected ',' or '>' in the vector, found %s",
+                        lz_pov_tok_desc(P, t, b, sizeof b));
         }
     }
     if (n < 2)
-        pz_fatal_at(P, open, "a vector needs at least 2 components");
+        lz_pov_fatal_at(P, open, "a vector needs at least 2 components");
     r.n = n;
     return r;
 }
 
-static double image_size(pz *P, int w)
+static double image_size(lz_pov *P, int w)
 {
     int v = w ? P->opt.image_width : P->opt.image_height;
     return v > 0 ? v : (w ? 640 : 480);
 }
 
-static pz_value keyword_value(pz *P, const pz_tok *t, int *ok)
+static lz_pov_value keyword_value(lz_pov *P, const lz_pov_tok *t, int *ok)
 {
     *ok = 1;
     switch (t->kw) {
@@ -403,21 +403,21 @@ static pz_value keyword_value(pz *P, const pz_tok *t, int *ok)
     }
 }
 
-static pz_value primary(pz *P)
+static lz_pov_value primary(lz_pov *P)
 {
-    const pz_tok *tp = pz_next(P);
-    pz_tok t = *tp;
-    pz_value v;
+    const lz_pov_tok *tp = lz_pov_next(P);
+    lz_pov_tok t = *tp;
+    lz_pov_value v;
     switch (t.type) {
     case TK_NUM: v = num1(t.num); break;
     case '(': {
         v = parse_cond(P);
-        const pz_tok *c = pz_next(P);
+        const lz_pov_tok *c = lz_pov_next(P);
         if (c->type != ')') {
             char b[64];
             if (c->type == TK_EOF)
-                pz_fatal_at(P, &t, "unterminated expression: this '(' is never closed");
-            pz_fatal_at(P, c, "expected ')', found %s", pz_tok_desc(P, c, b, sizeof b));
+                lz_pov_fatal_at(P, &t, "unterminated expression: this '(' is never closed");
+            lz_pov_fatal_at(P, c, "expected ')', found %s", lz_pov_tok_desc(P, c, b, sizeof b));
         }
         break;
     }
@@ -447,47 +447,47 @@ static pz_value primary(pz *P)
             v = float_func(P, &t);
             break;
         case KW_UNSUPPORTED:
-            pz_fatal_at(P, &t, "'%.*s' is not supported by luz", t.len, t.s);
+            lz_pov_fatal_at(P, &t, "'%.*s' is not supported by luz", t.len, t.s);
         default:
-            pz_fatal_at(P, &t, "expected a float or vector expression, found '%.*s'", t.len, t.s);
+            lz_pov_fatal_at(P, &t, "expected a float or vector expression, found '%.*s'", t.len, t.s);
         }
         break;
     }
     default: {
         char b[64];
-        pz_fatal_at(P, &t, "expected a float or vector expression, found %s",
-                    pz_tok_desc(P, &t, b, sizeof b));
+        lz_pov_fatal_at(P, &t, "expected a float or vector expression, found %s",
+                    lz_pov_tok_desc(P, &t, b, sizeof b));
     }
     }
-    while (pz_peek(P)->type == '.') {
-        pz_tok dot = *pz_next(P);
+    while (lz_pov_peek(P)->type == '.') {
+        lz_pov_tok dot = *lz_pov_next(P);
         v = member(P, v, &dot);
     }
     return v;
 }
 
-static pz_value unary(pz *P)
+static lz_pov_value unary(lz_pov *P)
 {
-    const pz_tok *t = pz_peek(P);
+    const lz_pov_tok *t = lz_pov_peek(P);
     if (t->type == '-' || t->type == '+' || t->type == '!') {
         if (P->depth > 400)
-            pz_fatal_at(P, t, "expression nested too deeply");
-        int op = pz_next(P)->type;
+            lz_pov_fatal_at(P, t, "expression nested too deeply");
+        int op = lz_pov_next(P)->type;
         P->depth++;
-        pz_value v = unary(P);
+        lz_pov_value v = unary(P);
         P->depth--;
         for (int i = 0; i < v.n; i++)
             v.v[i] = op == '-' ? -v.v[i] : op == '!' ? (v.v[i] == 0) : v.v[i];
         return v;
     }
     if (++P->depth > 400)
-        pz_fatal_at(P, t, "expression nested too deeply");
-    pz_value v = primary(P);
+        lz_pov_fatal_at(P, t, "expression nested too deeply");
+    lz_pov_value v = primary(P);
     P->depth--;
     return v;
 }
 
-static pz_value binary(pz_value a, pz_value b, int op)
+static lz_pov_value binary(lz_pov_value a, lz_pov_value b, int op)
 {
     int n = a.n > b.n ? a.n : b.n;
     promote(&a, n);
@@ -514,135 +514,135 @@ static pz_value binary(pz_value a, pz_value b, int op)
     return a;
 }
 
-static pz_value parse_mul(pz *P)
+static lz_pov_value parse_mul(lz_pov *P)
 {
-    pz_value a = unary(P);
+    lz_pov_value a = unary(P);
     for (;;) {
-        int op = pz_peek(P)->type;
+        int op = lz_pov_peek(P)->type;
         if (op != '*' && op != '/')
             return a;
-        pz_tok ot = *pz_next(P);
-        pz_value b = unary(P);
+        lz_pov_tok ot = *lz_pov_next(P);
+        lz_pov_value b = unary(P);
         if (op == '/') {
             for (int i = 0; i < b.n; i++)
                 if (b.v[i] == 0)
-                    pz_fatal_at(P, &ot, "division by zero");
+                    lz_pov_fatal_at(P, &ot, "division by zero");
         }
         a = binary(a, b, op);
     }
 }
 
-static pz_value parse_add(pz *P)
+static lz_pov_value parse_add(lz_pov *P)
 {
-    pz_value a = parse_mul(P);
+    lz_pov_value a = parse_mul(P);
     for (;;) {
-        int op = pz_peek(P)->type;
+        int op = lz_pov_peek(P)->type;
         if (op != '+' && op != '-')
             return a;
-        pz_next(P);
+        lz_pov_next(P);
         a = binary(a, parse_mul(P), op);
     }
 }
 
-static pz_value parse_rel(pz *P)
+static lz_pov_value parse_rel(lz_pov *P)
 {
-    pz_value a = parse_add(P);
+    lz_pov_value a = parse_add(P);
     for (;;) {
-        int op = pz_peek(P)->type;
+        int op = lz_pov_peek(P)->type;
         if (op != '<' && op != '>' && op != TK_LE && op != TK_GE && op != '=' && op != TK_NE)
             return a;
-        pz_next(P);
+        lz_pov_next(P);
         a = binary(a, parse_add(P), op);
     }
 }
 
-static pz_value parse_and(pz *P)
+static lz_pov_value parse_and(lz_pov *P)
 {
-    pz_value a = parse_rel(P);
-    while (pz_peek(P)->type == '&') {
-        pz_next(P);
+    lz_pov_value a = parse_rel(P);
+    while (lz_pov_peek(P)->type == '&') {
+        lz_pov_next(P);
         a = binary(a, parse_rel(P), '&');
     }
     return a;
 }
 
-static pz_value parse_or(pz *P)
+static lz_pov_value parse_or(lz_pov *P)
 {
-    pz_value a = parse_and(P);
-    while (pz_peek(P)->type == '|') {
-        pz_next(P);
+    lz_pov_value a = parse_and(P);
+    while (lz_pov_peek(P)->type == '|') {
+        lz_pov_next(P);
         a = binary(a, parse_and(P), '|');
     }
     return a;
 }
 
-static pz_value parse_cond(pz *P)
+static lz_pov_value parse_cond(lz_pov *P)
 {
-    pz_tok at = *pz_peek(P);
-    pz_value c = parse_or(P);
-    if (pz_peek(P)->type != '?')
+    lz_pov_tok at = *lz_pov_peek(P);
+    lz_pov_value c = parse_or(P);
+    if (lz_pov_peek(P)->type != '?')
         return c;
-    pz_next(P);
+    lz_pov_next(P);
     if (c.n != 1)
-        pz_fatal_at(P, &at, "the condition of '?:' must be a float");
+        lz_pov_fatal_at(P, &at, "the condition of '?:' must be a float");
     if (++P->depth > 400)
-        pz_fatal_at(P, &at, "expression nested too deeply");
-    pz_value a = parse_cond(P);
-    pz_expect(P, ':', "in '?:'");
-    pz_value b = parse_cond(P);
+        lz_pov_fatal_at(P, &at, "expression nested too deeply");
+    lz_pov_value a = parse_cond(P);
+    lz_pov_expect(P, ':', "in '?:'");
+    lz_pov_value b = parse_cond(P);
     P->depth--;
     return c.v[0] != 0 ? a : b;
 }
 
-pz_value pz_expression(pz *P) { return parse_cond(P); }
+lz_pov_value lz_pov_expression(lz_pov *P) { return parse_cond(P); }
 
 /* A float at the additive level: for lists inside < > (matrix) where '>' ends the list. */
-double pz_float_component(pz *P)
+double lz_pov_float_component(lz_pov *P)
 {
-    pz_tok at = *pz_peek(P);
-    pz_value v = parse_add(P);
+    lz_pov_tok at = *lz_pov_peek(P);
+    lz_pov_value v = parse_add(P);
     if (v.n != 1)
-        pz_fatal_at(P, &at, "wrong type: expected a float, found a %d-component vector", v.n);
+        lz_pov_fatal_at(P, &at, "wrong type: expected a float, found a %d-component vector", v.n);
     return v.v[0];
 }
 
-double pz_float(pz *P)
+double lz_pov_float(lz_pov *P)
 {
-    pz_tok at = *pz_peek(P);
-    pz_value v = parse_cond(P);
+    lz_pov_tok at = *lz_pov_peek(P);
+    lz_pov_value v = parse_cond(P);
     if (v.n != 1)
-        pz_fatal_at(P, &at, "wrong type: expected a float, found a %d-component vector", v.n);
+        lz_pov_fatal_at(P, &at, "wrong type: expected a float, found a %d-component vector", v.n);
     return v.v[0];
 }
 
-void pz_vector_n(pz *P, double *out, int n)
+void lz_pov_vector_n(lz_pov *P, double *out, int n)
 {
-    pz_tok at = *pz_peek(P);
-    pz_value v = parse_cond(P);
+    lz_pov_tok at = *lz_pov_peek(P);
+    lz_pov_value v = parse_cond(P);
     if (v.n > n && !(n == 3 && v.n <= 5))
-        pz_fatal_at(P, &at, "wrong type: expected a %d-component vector", n);
+        lz_pov_fatal_at(P, &at, "wrong type: expected a %d-component vector", n);
     promote(&v, n);
     for (int i = 0; i < n; i++) {
         if (!isfinite(v.v[i]))
-            pz_fatal_at(P, &at, "the vector has a NaN or infinite component");
+            lz_pov_fatal_at(P, &at, "the vector has a NaN or infinite component");
         out[i] = v.v[i];
     }
 }
 
-lz_vec3 pz_vector(pz *P)
+lz_vec3 lz_pov_vector(lz_pov *P)
 {
     double v[3];
-    pz_vector_n(P, v, 3);
+    lz_pov_vector_n(P, v, 3);
     return v3(v[0], v[1], v[2]);
 }
 
-int pz_starts_float(pz *P)
+int lz_pov_starts_float(lz_pov *P)
 {
-    const pz_tok *t = pz_peek(P);
+    const lz_pov_tok *t = lz_pov_peek(P);
     switch (t->type) {
     case TK_NUM: case '(': case '<': case '-': case '+': case '!': return 1;
     case TK_IDENT: {
-        pz_sym *s = pz_lookup(P, t->s, t->len);
+        lz_pov_sym *s = lz_pov_lookup(P, t->s, t->len);
         return s && (s->val.type == PV_NUM || s->val.type == PV_ARRAY);
     }
     case TK_KW: {
@@ -670,9 +670,9 @@ int pz_starts_float(pz *P)
 
 /* ---- colours (section 3) ---- */
 
-int pz_starts_colour(pz *P)
+int lz_pov_starts_colour(lz_pov *P)
 {
-    const pz_tok *t = pz_peek(P);
+    const lz_pov_tok *t = lz_pov_peek(P);
     if (t->type == TK_KW) {
         switch (t->kw) {
         case KW_color: case KW_colour: case KW_rgb: case KW_rgbf: case KW_rgbt: case KW_rgbft:
@@ -681,12 +681,12 @@ int pz_starts_colour(pz *P)
         default: break;
         }
     }
-    return pz_starts_float(P);
+    return lz_pov_starts_float(P);
 }
 
-lz_colour pz_colour_of(const pz_value *v)
+lz_colour lz_pov_colour_of(const lz_pov_value *v)
 {
-    pz_value c = *v;
+    lz_pov_value c = *v;
     lz_colour r;
     if (c.n == 1) {
         /* POV-Ray promotes a float in a colour to all five components */
@@ -703,14 +703,14 @@ lz_colour pz_colour_of(const pz_value *v)
 }
 
 /* rgb / rgbf / rgbt / rgbft: the expression after the keyword. */
-static void colour_keyword(pz *P, int kw, lz_colour *c)
+static void colour_keyword(lz_pov *P, int kw, lz_colour *c)
 {
-    pz_tok at = *pz_peek(P);
-    pz_value v = parse_cond(P);
+    lz_pov_tok at = *lz_pov_peek(P);
+    lz_pov_value v = parse_cond(P);
     need_num(P, &v, &at);
     int want = kw == KW_rgb ? 3 : kw == KW_rgbft ? 5 : 4;
     if (v.n > want && !(v.n == 5))
-        pz_fatal_at(P, &at, "wrong type: '%s' needs %d components", pz_kw_name(kw), want);
+        lz_pov_fatal_at(P, &at, "wrong type: '%s' needs %d components", lz_pov_kw_name(kw), want);
     promote(&v, want);
     c->r = v.v[0];
     c->g = v.v[1];
@@ -719,41 +719,41 @@ static void colour_keyword(pz *P, int kw, lz_colour *c)
     c->t = kw == KW_rgbt ? v.v[3] : kw == KW_rgbft ? v.v[4] : 0;
 }
 
-lz_colour pz_colour(pz *P)
+lz_colour lz_pov_colour(lz_pov *P)
 {
     lz_colour c = { 0, 0, 0, 0, 0 };
-    if (!pz_accept_kw(P, KW_color))
-        pz_accept_kw(P, KW_colour);
+    if (!lz_pov_accept_kw(P, KW_color))
+        lz_pov_accept_kw(P, KW_colour);
     int first = 1;
     for (;;) {
-        const pz_tok *t = pz_peek(P);
+        const lz_pov_tok *t = lz_pov_peek(P);
         int kw = t->type == TK_KW ? t->kw : KW_NONE;
         if (first && (kw == KW_rgb || kw == KW_rgbf || kw == KW_rgbt || kw == KW_rgbft)) {
             /* Only as the first item: a second `rgb` starts the next colour, as in
                `checker rgb 0.9 rgb <0.3, 0.2, 0.1>` (POV-Ray reads two colours there). */
-            pz_next(P);
+            lz_pov_next(P);
             colour_keyword(P, kw, &c);
         } else if (kw == KW_red || kw == KW_green || kw == KW_blue || kw == KW_filter ||
                    kw == KW_transmit) {
-            pz_next(P);
-            double f = pz_float(P);
+            lz_pov_next(P);
+            double f = lz_pov_float(P);
             if (kw == KW_red) c.r = f;
             else if (kw == KW_green) c.g = f;
             else if (kw == KW_blue) c.b = f;
             else if (kw == KW_filter) c.f = f;
             else c.t = f;
-        } else if (first && pz_starts_float(P)) {
-            pz_tok at = *t;
-            pz_value v = parse_cond(P);
+        } else if (first && lz_pov_starts_float(P)) {
+            lz_pov_tok at = *t;
+            lz_pov_value v = parse_cond(P);
             need_num(P, &v, &at);
-            c = pz_colour_of(&v);
+            c = lz_pov_colour_of(&v);
         } else {
             if (first) {
                 char b[64];
-                pz_tok bad = *pz_next(P);
-                if (bad.type == TK_IDENT && !pz_lookup(P, bad.s, bad.len))
-                    pz_fatal_at(P, &bad, "unknown identifier '%.*s'", bad.len, bad.s);
-                pz_fatal_at(P, &bad, "expected a colour, found %s", pz_tok_desc(P, &bad, b, sizeof b));
+                lz_pov_tok bad = *lz_pov_next(P);
+                if (bad.type == TK_IDENT && !lz_pov_lookup(P, bad.s, bad.len))
+                    lz_pov_fatal_at(P, &bad, "unknown identifier '%.*s'", bad.len, bad.s);
+                lz_pov_fatal_at(P, &bad, "expected a colour, found %s", lz_pov_tok_desc(P, &bad, b, sizeof b));
             }
             break;
         }

@@ -8,9 +8,9 @@
 
 #include <string.h>
 
-#define PZ_KW_NAME(n) #n,
-static const char *const kw_names[] = { "", PZ_KEYWORDS(PZ_KW_NAME) "unsupported" };
-#undef PZ_KW_NAME
+#define LZ_POV_KW_NAME(n) #n,
+static const char *const kw_names[] = { "", LZ_POV_KEYWORDS(LZ_POV_KW_NAME) "unsupported" };
+#undef LZ_POV_KW_NAME
 
 /* POV-Ray 3.7 reserved words that luz does not implement. */
 static const char *const unsupported[] = {
@@ -71,18 +71,18 @@ static unsigned hash(const char *s, int len)
 static void insert(kw_table *t, const char *name, int id)
 {
     int len = (int)strlen(name);
-    unsigned i = hash(name, len) & (PZ_KWT_SIZE - 1);
+    unsigned i = hash(name, len) & (LZ_POV_KWT_SIZE - 1);
     while (t->name[i]) {
         if (t->len[i] == len && memcmp(t->name[i], name, (size_t)len) == 0)
             return; /* first definition wins: luz's own keywords go in first */
-        i = (i + 1) & (PZ_KWT_SIZE - 1);
+        i = (i + 1) & (LZ_POV_KWT_SIZE - 1);
     }
     t->name[i] = name;
     t->len[i] = (unsigned char)len;
     t->id[i] = (short)id;
 }
 
-void pz_kw_init(kw_table *t)
+void lz_pov_kw_init(kw_table *t)
 {
     memset(t, 0, sizeof *t);
     for (int k = 1; k < KW_UNSUPPORTED; k++)
@@ -92,20 +92,20 @@ void pz_kw_init(kw_table *t)
             insert(t, unsupported[k], KW_UNSUPPORTED);
 }
 
-int pz_kw_lookup(const kw_table *t, const char *s, int len)
+int lz_pov_kw_lookup(const kw_table *t, const char *s, int len)
 {
     if (len > 40)
         return KW_NONE;
-    unsigned i = hash(s, len) & (PZ_KWT_SIZE - 1);
+    unsigned i = hash(s, len) & (LZ_POV_KWT_SIZE - 1);
     while (t->name[i]) {
         if (t->len[i] == len && memcmp(t->name[i], s, (size_t)len) == 0)
             return t->id[i];
-        i = (i + 1) & (PZ_KWT_SIZE - 1);
+        i = (i + 1) & (LZ_POV_KWT_SIZE - 1);
     }
     return KW_NONE;
 }
 
-const char *pz_kw_name(int kw)
+const char *lz_pov_kw_name(int kw)
 {
     return kw > 0 && kw <= KW_UNSUPPORTED ? kw_names[kw] : "?";
 }

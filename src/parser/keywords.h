@@ -8,7 +8,7 @@
 #ifndef LZ_PARSER_KEYWORDS_H
 #define LZ_PARSER_KEYWORDS_H
 
-#define PZ_KEYWORDS(X) \
+#define LZ_POV_KEYWORDS(X) \
     X(abs) X(acos) X(acosh) X(adaptive) X(adc_bailout) X(albedo) X(ambient) X(ambient_light) \
     X(angle) X(area_light) X(array) X(asc) X(asin) X(asinh) X(assumed_gamma) X(atan) \
     X(atan2) X(atanh) X(background) X(bitwise_and) X(bitwise_or) X(bitwise_xor) X(blue) \
@@ -38,20 +38,20 @@
     X(while) X(x) X(y) X(yes) X(z) X(break) X(seed) X(rand) X(deprecated) X(once) \
     X(torus) X(isosurface) X(default)
 
-#define PZ_KW_ENUM(n) KW_##n,
-enum { KW_NONE = 0, PZ_KEYWORDS(PZ_KW_ENUM) KW_UNSUPPORTED, KW_COUNT };
-#undef PZ_KW_ENUM
+#define LZ_POV_KW_ENUM(n) KW_##n,
+enum { KW_NONE = 0, LZ_POV_KEYWORDS(LZ_POV_KW_ENUM) KW_UNSUPPORTED, KW_COUNT };
+#undef LZ_POV_KW_ENUM
 
-#define PZ_KWT_SIZE 2048
+#define LZ_POV_KWT_SIZE 2048
 typedef struct kw_table {
-    const char *name[PZ_KWT_SIZE];
-    unsigned char len[PZ_KWT_SIZE];
-    short id[PZ_KWT_SIZE];
+    const char *name[LZ_POV_KWT_SIZE];
+    unsigned char len[LZ_POV_KWT_SIZE];
+    short id[LZ_POV_KWT_SIZE];
 } kw_table;
 
-void pz_kw_init(kw_table *t);
+void lz_pov_kw_init(kw_table *t);
 /* KW_NONE if s is not a keyword. */
-int pz_kw_lookup(const kw_table *t, const char *s, int len);
-const char *pz_kw_name(int kw);
+int lz_pov_kw_lookup(const kw_table *t, const char *s, int len);
+const char *lz_pov_kw_name(int kw);
 
 #endif

@@ -20,7 +20,7 @@
 
 #define MAX_MESH_ITEMS 200000000u
 
-static void *grow(pz *P, void *p, size_t *cap, size_t need, size_t elem)
+static void *grow(lz_pov *P, void *p, size_t *cap, size_t need, size_t elem)
 {
     if (need <= *cap)
         return p;
@@ -29,16 +29,16 @@ static void *grow(pz *P, void *p, size_t *cap, size_t need, size_t elem)
         ncap *= 2;
     void *n = realloc(p, ncap * elem);
     if (!n)
-        pz_fatal_at(P, NULL, "out of memory for the mesh");
+        lz_pov_fatal_at(P, NULL, "out of memory for the mesh");
     *cap = ncap;
     return n;
 }
 
-static lz_mesh *new_mesh(pz *P, pz_obj *ob)
+static lz_mesh *new_mesh(lz_pov *P, lz_pov_obj *ob)
 {
     lz_mesh *m = lz_scene_new_mesh(P->scene);
     if (!m)
-        pz_fatal_at(P, NULL, "out of memory");
+        lz_pov_fatal_at(P, NULL, "out of memory");
     ob->o.shape = LZ_SHAPE_MESH;
     ob->o.u.mesh.mesh = m;
     return m;
@@ -56,10 +56,10 @@ static int degenerate(const float *a, const float *b, const float *c)
     return sqrt(x * x + y * y + z * z) < 1e-10;
 }
 
-static void degenerate_warning(pz *P, const pz_tok *at, unsigned *count)
+static void degenerate_warning(lz_pov *P, const lz_pov_tok *at, unsigned *count)
 {
     if (++*count <= 10)
-        pz_warn_at(P, at, LUZ_SEVERITY_WARNING, "degenerate triangle in mesh, dropped (as POV-Ray does)");
+        lz_pov_warn_at(P, at, LUZ_SEVERITY_WARNING, "degenerate triangle in mesh, dropped (as POV-Ray does)");
 }
 
 /* ---- mesh { } ---- */
@@ -70,23 +70,23 @@ typedef struct mesh_build {
     int any_smooth;
 } mesh_build;
 
-static void mesh_triangle(pz *P, mesh_build *b, const pz_tok *kw, unsigned *ndegen)
+static void mesh_triangle(lz_pov *P, mesh_build *b, const lz_pov_tok *kw, unsigned *ndegen)
 {
     int smooth = kw->kw == KW_smooth_triangle;
-    pz_tok open = *pz_expect(P, '{', "after the triangle keyword");
+    lz_pov_tok open = *lz_pov_expect(P, '{', "after the triangle keyword");
     float p[3][3], n[3][3];
     for (int i = 0; i < 3; i++) {
         if (i)
-            pz_accept(P, ',');
-        lz_vec3 v = pz_vector(P);
+            lz_pov_accept(P, ',');
+        lz_vec3 v = lz_pov_vector(P);
         p[i][0] = (float)v.x, p[i][1] = (float)v.y, p[i][2] = (float)v.z;
         if (smooth) {
-            pz_accept(P, ',');
-            pz_tok at = *pz_peek(P);
-            lz_vec3 nn = pz_vector(P);
+            lz_pov_accept(P, ',');
+            lz_pov_tok at = *lz_pov_peek(P);
+            lz_vec3 nn = lz_pov_vector(P);
             double l = v3_len(nn);
             if (l == 0) {
-                pz_warn_at(P, &at, LUZ_SEVERITY_WARNING, "normal vector in mesh cannot be zero: "
+                lz_pov_warn_at(P, &at, LUZ_SEVERITY_WARNING, "normal vector in mesh cannot be zero: "
                            "changed to <1,0,0> (as POV-Ray does)");
                 nn = v3(1, 0, 0);
             } else {
@@ -95,17 +95,17 @@ static void mesh_triangle(pz *P, mesh_build *b, const pz_tok *kw, unsigned *ndeg
             n[i][0] = (float)nn.x, n[i][1] = (float)nn.y, n[i][2] = (float)nn.z;
         }
     }
-    const pz_tok *t = pz_peek(P);
+    const lz_pov_tok *t = lz_pov_peek(P);
     if (t->type == TK_KW && t->kw == KW_texture)
-        pz_fatal_at(P, t, "textures on single mesh triangles are not supported by luz");
-    pz_close(P, &open, "triangle");
+        lz_pov_fatal_at(P, t, "textures on single mesh triangles are not supported by luz");
+    lz_pov_close(P, &open, "triangle");
     if (degenerate(p[0], p[1], p[2])) {
         degenerate_warning(P, kw, ndegen);
         return;
     }
     lz_mesh *m = b->m;
     if (m->ntris >= MAX_MESH_ITEMS)
-        pz_fatal_at(P, kw, "mesh too large");
+        lz_pov_fatal_at(P, kw, "mesh too large");
     m->verts = grow(P, m->verts, &b->capv, (size_t)m->nverts * 3 + 9, sizeof(float));
     m->tris = grow(P, m->tris, &b->capt, (size_t)m->ntris * 3 + 3, sizeof(uint32_t));
     m->ntris_idx = grow(P, m->ntris_idx, &b->capf, (size_t)m->ntris * 3 + 3, sizeof(uint32_t));
@@ -131,17 +131,17 @@ static void mesh_triangle(pz *P, mesh_build *b, const pz_tok *kw, unsigned *ndeg
     m->ntris++;
 }
 
-void pz_parse_mesh(pz *P, pz_obj *ob)
+void lz_pov_parse_mesh(lz_pov *P, lz_pov_obj *ob)
 {
     mesh_build b;
     memset(&b, 0, sizeof b);
     b.m = new_mesh(P, ob);
     unsigned ndegen = 0;
     for (;;) {
-        pz_tok t = *pz_peek(P);
+        lz_pov_tok t = *lz_pov_peek(P);
         if (t.type != TK_KW || (t.kw != KW_triangle && t.kw != KW_smooth_triangle))
             break;
-        pz_next(P);
+        lz_pov_next(P);
         mesh_triangle(P, &b, &t, &ndegen);
     }
     lz_mesh *m = b.m;
@@ -150,18 +150,18 @@ void pz_parse_mesh(pz *P, pz_obj *ob)
         m->ntris_idx = NULL;
     }
     if (ndegen > 10)
-        pz_warn_at(P, NULL, LUZ_SEVERITY_WARNING, "%u degenerate triangles dropped in this mesh",
+        lz_pov_warn_at(P, NULL, LUZ_SEVERITY_WARNING, "%u degenerate triangles dropped in this mesh",
                    ndegen);
 }
 
 /* ---- mesh2 { } ---- */
 
-static uint32_t list_count(pz *P, const char *what)
+static uint32_t list_count(lz_pov *P, const char *what)
 {
-    pz_tok at = *pz_peek(P);
-    double n = pz_float(P);
+    lz_pov_tok at = *lz_pov_peek(P);
+    double n = lz_pov_float(P);
     if (!(n >= 0 && n <= MAX_MESH_ITEMS))
-        pz_fatal_at(P, &at, "bad number of %s: %g", what, n);
+        lz_pov_fatal_at(P, &at, "bad number of %s: %g", what, n);
     return (uint32_t)n;
 }
 
@@ -171,51 +171,51 @@ static uint32_t list_count(pz *P, const char *what)
  * that ends early).  Peeking would push a token back and defeat the fast
  * path, so the slow checks come after it.
  */
-static void list_entry(pz *P, double *v, const char *what, uint32_t i, uint32_t n, int indices,
-                       pz_tok *at)
+static void list_entry(lz_pov *P, double *v, const char *what, uint32_t i, uint32_t n, int indices,
+                       lz_pov_tok *at)
 {
     if (i == 0) {
-        pz_accept(P, ',');
-    } else if (!pz_fast_comma(P)) {
-        if (pz_peek(P)->type == '}')
-            pz_fatal_at(P, pz_peek(P), "%s: expected %u entries, found %u", what, n, i);
-        pz_expect(P, ',', "between the list entries");
+        lz_pov_accept(P, ',');
+    } else if (!lz_pov_fast_comma(P)) {
+        if (lz_pov_peek(P)->type == '}')
+            lz_pov_fatal_at(P, lz_pov_peek(P), "%s: expected %u entries, found %u", what, n, i);
+        lz_pov_expect(P, ',', "between the list entries");
     }
-    if (pz_fast_vector(P, v, 3) == 3) {
+    if (lz_pov_fast_vector(P, v, 3) == 3) {
         *at = P->fast_at;
         for (int k = 0; k < 3; k++)
             if (!isfinite(v[k]))
-                pz_fatal_at(P, &P->fast_at, "the vector has a NaN or infinite component");
+                lz_pov_fatal_at(P, &P->fast_at, "the vector has a NaN or infinite component");
         return;
     }
-    const pz_tok *t = pz_peek(P);
+    const lz_pov_tok *t = lz_pov_peek(P);
     if (t->type == '}')
-        pz_fatal_at(P, t, "%s: expected %u entries, found %u", what, n, i);
+        lz_pov_fatal_at(P, t, "%s: expected %u entries, found %u", what, n, i);
     if (indices && t->type == TK_NUM)
-        pz_fatal_at(P, t, "%s: per-face texture indices (or a float where a vector belongs) "
+        lz_pov_fatal_at(P, t, "%s: per-face texture indices (or a float where a vector belongs) "
                           "are not supported by luz", what);
     *at = *t;
-    pz_vector_n(P, v, 3);
+    lz_pov_vector_n(P, v, 3);
 }
 
 /* The array is stored in *dst at once, so the scene frees it even if the parse fails. */
-static void vector_list(pz *P, const char *what, float **dst, uint32_t *count, int normals)
+static void vector_list(lz_pov *P, const char *what, float **dst, uint32_t *count, int normals)
 {
     unsigned nzero = 0;
-    pz_tok open = *pz_expect(P, '{', what);
+    lz_pov_tok open = *lz_pov_expect(P, '{', what);
     uint32_t n = list_count(P, what);
     free(*dst);
     float *a = *dst = malloc((size_t)n * 3 * sizeof(float) + 1);
     if (!a)
-        pz_fatal_at(P, &open, "out of memory for the mesh");
+        lz_pov_fatal_at(P, &open, "out of memory for the mesh");
     *count = 0;
     for (uint32_t i = 0; i < n; i++) {
         double v[3];
-        pz_tok at;
+        lz_pov_tok at;
         list_entry(P, v, what, i, n, 0, &at);
         if (normals && v[0] == 0 && v[1] == 0 && v[2] == 0) {
             if (++nzero <= 10)
-                pz_warn_at(P, &at, LUZ_SEVERITY_WARNING, "normal vector in mesh2 cannot be zero: "
+                lz_pov_warn_at(P, &at, LUZ_SEVERITY_WARNING, "normal vector in mesh2 cannot be zero: "
                            "changed to <1,0,0> (as POV-Ray does)");
             v[0] = 1;
         }
@@ -224,50 +224,50 @@ static void vector_list(pz *P, const char *what, float **dst, uint32_t *count, i
         a[(size_t)i * 3 + 2] = (float)v[2];
     }
     *count = n;
-    pz_accept(P, ',');
-    pz_close(P, &open, what);
+    lz_pov_accept(P, ',');
+    lz_pov_close(P, &open, what);
 }
 
-static void index_list(pz *P, const char *what, uint32_t **dst, uint32_t *count, uint32_t limit,
+static void index_list(lz_pov *P, const char *what, uint32_t **dst, uint32_t *count, uint32_t limit,
                        const char *limit_what)
 {
-    pz_tok open = *pz_expect(P, '{', what);
+    lz_pov_tok open = *lz_pov_expect(P, '{', what);
     uint32_t n = list_count(P, what);
     free(*dst);
     uint32_t *a = *dst = malloc((size_t)n * 3 * sizeof(uint32_t) + 1);
     if (!a)
-        pz_fatal_at(P, &open, "out of memory for the mesh");
+        lz_pov_fatal_at(P, &open, "out of memory for the mesh");
     *count = 0;
     for (uint32_t i = 0; i < n; i++) {
         double v[3];
-        pz_tok at;
+        lz_pov_tok at;
         list_entry(P, v, what, i, n, 1, &at);
         for (int k = 0; k < 3; k++) {
             if (!(v[k] >= 0 && v[k] < limit))
-                pz_fatal_at(P, &at, "%s: index %g out of range (%u %s)", what, v[k], limit,
+                lz_pov_fatal_at(P, &at, "%s: index %g out of range (%u %s)", what, v[k], limit,
                             limit_what);
             a[(size_t)i * 3 + k] = (uint32_t)v[k];
         }
     }
     *count = n;
-    pz_accept(P, ',');
-    pz_close(P, &open, what);
+    lz_pov_accept(P, ',');
+    lz_pov_close(P, &open, what);
 }
 
 /* uv_vectors / uv_indices only matter with uv_mapping, which luz does not have. */
-static void skip_list(pz *P)
+static void skip_list(lz_pov *P)
 {
-    pz_tok open = *pz_expect(P, '{', "after the list keyword");
+    lz_pov_tok open = *lz_pov_expect(P, '{', "after the list keyword");
     int depth = 1;
     (void)open;
     while (depth > 0) {
-        const pz_tok *t = pz_next(P);
+        const lz_pov_tok *t = lz_pov_next(P);
         if (t->type == '{')
             depth++;
         else if (t->type == '}')
             depth--;
         else if (t->type == TK_EOF)
-            pz_fatal_at(P, &open, "unterminated list: this '{' is never closed");
+            lz_pov_fatal_at(P, &open, "unterminated list: this '{' is never closed");
     }
 }
 
@@ -290,7 +290,7 @@ static void set_flat(lz_mesh *m)
 }
 
 /* Drops degenerate faces (compacting the index arrays). */
-static void drop_degenerate(pz *P, lz_mesh *m, const pz_tok *kw)
+static void drop_degenerate(lz_pov *P, lz_mesh *m, const lz_pov_tok *kw)
 {
     uint32_t out = 0;
     unsigned ndegen = 0;
@@ -310,26 +310,26 @@ static void drop_degenerate(pz *P, lz_mesh *m, const pz_tok *kw)
         out++;
     }
     if (ndegen > 10)
-        pz_warn_at(P, kw, LUZ_SEVERITY_WARNING, "%u degenerate triangles dropped in this mesh2",
+        lz_pov_warn_at(P, kw, LUZ_SEVERITY_WARNING, "%u degenerate triangles dropped in this mesh2",
                    ndegen);
     m->ntris = out;
 }
 
-void pz_parse_mesh2(pz *P, pz_obj *ob)
+void lz_pov_parse_mesh2(lz_pov *P, lz_pov_obj *ob)
 {
     lz_mesh *m = new_mesh(P, ob);
-    pz_tok mkw = P->cur;
+    lz_pov_tok mkw = P->cur;
     uint32_t nfaces = 0, nnidx = 0;
     int have_nidx = 0;
     for (;;) {
-        pz_tok t = *pz_peek(P);
+        lz_pov_tok t = *lz_pov_peek(P);
         if (t.type != TK_KW)
             break;
         if (t.kw == KW_vertex_vectors) {
-            pz_next(P);
+            lz_pov_next(P);
             vector_list(P, "vertex_vectors", &m->verts, &m->nverts, 0);
         } else if (t.kw == KW_normal_vectors) {
-            pz_next(P);
+            lz_pov_next(P);
             vector_list(P, "normal_vectors", &m->normals, &m->nnormals, 1);
             for (uint32_t i = 0; i < m->nnormals; i++) {
                 float *n = m->normals + (size_t)i * 3;
@@ -339,35 +339,35 @@ void pz_parse_mesh2(pz *P, pz_obj *ob)
                         n[k] = (float)(n[k] / l);
             }
         } else if (t.kw == KW_uv_vectors || t.kw == KW_uv_indices) {
-            pz_next(P);
+            lz_pov_next(P);
             skip_list(P);
         } else if (t.kw == KW_face_indices) {
-            pz_next(P);
+            lz_pov_next(P);
             index_list(P, "face_indices", &m->tris, &nfaces, m->nverts, "vertices");
             m->ntris = nfaces;
         } else if (t.kw == KW_normal_indices) {
-            pz_next(P);
+            lz_pov_next(P);
             index_list(P, "normal_indices", &m->ntris_idx, &nnidx, m->nnormals, "normals");
             have_nidx = 1;
         } else if (t.kw == KW_UNSUPPORTED) {
-            pz_next(P);
-            pz_fatal_at(P, &t, "'%.*s' is not supported by luz", t.len, t.s);
+            lz_pov_next(P);
+            lz_pov_fatal_at(P, &t, "'%.*s' is not supported by luz", t.len, t.s);
         } else {
             break;
         }
     }
     if (!m->verts || !m->tris)
-        pz_fatal_at(P, &mkw, "mesh2 needs vertex_vectors and face_indices");
+        lz_pov_fatal_at(P, &mkw, "mesh2 needs vertex_vectors and face_indices");
     if (have_nidx && nnidx != nfaces)
-        pz_fatal_at(P, &mkw, "mesh2: normal_indices has %u entries, face_indices %u", nnidx, nfaces);
+        lz_pov_fatal_at(P, &mkw, "mesh2: normal_indices has %u entries, face_indices %u", nnidx, nfaces);
     if (!have_nidx && m->nnormals) {
         if (m->nnormals != m->nverts)
-            pz_fatal_at(P, &mkw, "mesh2: normal_vectors without normal_indices must have one "
+            lz_pov_fatal_at(P, &mkw, "mesh2: normal_vectors without normal_indices must have one "
                                  "normal per vertex");
         /* the normal indices are the face indices (section 9) */
         m->ntris_idx = malloc((size_t)nfaces * 3 * sizeof(uint32_t) + 1);
         if (!m->ntris_idx)
-            pz_fatal_at(P, &mkw, "out of memory for the mesh");
+            lz_pov_fatal_at(P, &mkw, "out of memory for the mesh");
         memcpy(m->ntris_idx, m->tris, (size_t)nfaces * 3 * sizeof(uint32_t));
     }
     drop_degenerate(P, m, &mkw);

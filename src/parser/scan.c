@@ -24,7 +24,7 @@
 
 /* ---- diagnostics ---- */
 
-static void vadd(pz *P, luz_severity sev, const pz_tok *t, const char *fmt, va_list ap)
+static void vadd(lz_pov *P, luz_severity sev, const lz_pov_tok *t, const char *fmt, va_list ap)
 {
     if (!t)
         t = &P->cur;
@@ -32,17 +32,17 @@ static void vadd(pz *P, luz_severity sev, const pz_tok *t, const char *fmt, va_l
 }
 
 /* After an error inside macros: where each of them was called from. */
-static void macro_context(pz *P)
+static void macro_context(lz_pov *P)
 {
     for (int i = P->nframes - 1; i > 0; i--) {
-        const pz_frame *f = &P->frames[i];
+        const lz_pov_frame *f = &P->frames[i];
         if (f->kind == FR_MACRO)
             lz_diag_add(P->diag, LUZ_SEVERITY_NOTE, f->call_file, f->call_line, f->call_col,
                         "in macro '%.*s' called here", f->macro_len, f->macro_name);
     }
 }
 
-void pz_fatal_at(pz *P, const pz_tok *t, const char *fmt, ...)
+void lz_pov_fatal_at(lz_pov *P, const lz_pov_tok *t, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -53,18 +53,18 @@ void pz_fatal_at(pz *P, const pz_tok *t, const char *fmt, ...)
     longjmp(P->fail, 1);
 }
 
-void pz_error_at(pz *P, const pz_tok *t, const char *fmt, ...)
+void lz_pov_error_at(lz_pov *P, const lz_pov_tok *t, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
     vadd(P, LUZ_SEVERITY_ERROR, t, fmt, ap);
     va_end(ap);
     macro_context(P);
-    if (++P->nerrors >= PZ_MAX_ERRORS)
-        pz_fatal_at(P, t, "too many errors, giving up");
+    if (++P->nerrors >= LZ_POV_MAX_ERRORS)
+        lz_pov_fatal_at(P, t, "too many errors, giving up");
 }
 
-void pz_warn_at(pz *P, const pz_tok *t, luz_severity sev, const char *fmt, ...)
+void lz_pov_warn_at(lz_pov *P, const lz_pov_tok *t, luz_severity sev, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
@@ -72,7 +72,7 @@ void pz_warn_at(pz *P, const pz_tok *t, luz_severity sev, const char *fmt, ...)
     va_end(ap);
 }
 
-const char *pz_tok_desc(pz *P, const pz_tok *t, char *buf, size_t size)
+const char *lz_pov_tok_desc(lz_pov *P, const lz_pov_tok *t, char *buf, size_t size)
 {
     (void)P;
     switch (t->type) {
@@ -95,16 +95,16 @@ const char *pz_tok_desc(pz *P, const pz_tok *t, char *buf, size_t size)
 
 /* ---- sources ---- */
 
-static pz_src *new_src(pz *P, char *text, size_t len, const char *name)
+static lz_pov_src *new_src(lz_pov *P, char *text, size_t len, const char *name)
 {
-    pz_src *s = pz_alloc(P, sizeof *s);
+    lz_pov_src *s = lz_pov_alloc(P, sizeof *s);
     s->text = text;
     s->len = len;
     s->name = lz_scene_intern(P->scene, name);
     if (!s->name)
         s->name = "?";
     const char *slash = strrchr(name, '/');
-    s->dir = slash ? pz_strndup(P, name, (size_t)(slash - name + 1)) : pz_strndup(P, "", 0);
+    s->dir = slash ? lz_pov_strndup(P, name, (size_t)(slash - name + 1)) : lz_pov_strndup(P, "", 0);
     s->next = P->srcs;
     P->srcs = s;
     return s;
@@ -116,7 +116,7 @@ static pz_src *new_src(pz *P, char *text, size_t len, const char *name)
  * size.  The scanner never needs a terminating NUL.  NULL if the file cannot
  * be opened (errno kept).
  */
-pz_src *pz_load_file(pz *P, const char *path, const pz_tok *where)
+lz_pov_src *lz_pov_load_file(lz_pov *P, const char *path, const lz_pov_tok *where)
 {
     int fd = open(path, O_RDONLY);
     if (fd < 0)
@@ -132,7 +132,7 @@ pz_src *pz_load_file(pz *P, const char *path, const pz_tok *where)
         void *map = mmap(NULL, size, PROT_READ, MAP_PRIVATE, fd, 0);
         if (map != MAP_FAILED) {
             close(fd);
-            pz_src *s = new_src(P, map, size, path);
+            lz_pov_src *s = new_src(P, map, size, path);
             s->mapped = 1;
             return s;
         }
@@ -140,7 +140,7 @@ pz_src *pz_load_file(pz *P, const char *path, const pz_tok *where)
     char *buf = malloc(size + 1);
     if (!buf) {
         close(fd);
-        pz_fatal_at(P, where, "out of memory reading '%s'", path);
+        lz_pov_fatal_at(P, where, "out of memory reading '%s'", path);
     }
     size_t len = 0;
     while (len < size) {
@@ -156,23 +156,23 @@ pz_src *pz_load_file(pz *P, const char *path, const pz_tok *where)
     return new_src(P, buf, len, path);
 }
 
-pz_src *pz_add_text(pz *P, const char *text, const char *name)
+lz_pov_src *lz_pov_add_text(lz_pov *P, const char *text, const char *name)
 {
     size_t len = strlen(text);
     char *buf = malloc(len + 1);
     if (!buf)
-        pz_fatal_at(P, NULL, "out of memory");
+        lz_pov_fatal_at(P, NULL, "out of memory");
     memcpy(buf, text, len + 1);
     return new_src(P, buf, len, name);
 }
 
-void pz_push_frame(pz *P, pz_src *src, const char *p, int line, const char *line_start,
-                   pz_fkind kind)
+void lz_pov_push_frame(lz_pov *P, lz_pov_src *src, const char *p, int line, const char *line_start,
+                   lz_pov_fkind kind)
 {
-    if (P->nframes >= PZ_MAX_FRAMES)
-        pz_fatal_at(P, NULL, "%s nested too deeply (more than %d levels)",
-                    kind == FR_FILE ? "includes" : "macro calls", PZ_MAX_FRAMES);
-    pz_frame *f = &P->frames[P->nframes++];
+    if (P->nframes >= LZ_POV_MAX_FRAMES)
+        lz_pov_fatal_at(P, NULL, "%s nested too deeply (more than %d levels)",
+                    kind == FR_FILE ? "includes" : "macro calls", LZ_POV_MAX_FRAMES);
+    lz_pov_frame *f = &P->frames[P->nframes++];
     f->src = src;
     f->p = p;
     f->end = src->text + src->len;
@@ -189,7 +189,7 @@ static int is_alpha(int c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 
 static int is_digit(int c) { return c >= '0' && c <= '9'; }
 static int is_alnum(int c) { return is_alpha(c) || is_digit(c); }
 
-static void set_pos(const pz_frame *f, pz_tok *t, const char *p)
+static void set_pos(const lz_pov_frame *f, lz_pov_tok *t, const char *p)
 {
     t->file = f->src->name;
     t->line = f->line;
@@ -197,7 +197,7 @@ static void set_pos(const pz_frame *f, pz_tok *t, const char *p)
 }
 
 /* Skips white space and comments; fatal on an unterminated comment. */
-static void skip_space(pz *P, pz_frame *f)
+static void skip_space(lz_pov *P, lz_pov_frame *f)
 {
     const char *p = f->p, *e = f->end;
     for (;;) {
@@ -217,7 +217,7 @@ static void skip_space(pz *P, pz_frame *f)
             continue;
         }
         if (*p == '/' && p + 1 < e && p[1] == '*') {
-            pz_tok at;
+            lz_pov_tok at;
             set_pos(f, &at, p);
             int depth = 1;
             p += 2;
@@ -238,7 +238,7 @@ static void skip_space(pz *P, pz_frame *f)
             }
             if (depth > 0) {
                 f->p = p;
-                pz_fatal_at(P, &at, "unterminated comment ('/*' without '*/')");
+                lz_pov_fatal_at(P, &at, "unterminated comment ('/*' without '*/')");
             }
             continue;
         }
@@ -329,9 +329,9 @@ static const char *scan_number(const char *p, const char *e, double *out)
     return p;
 }
 
-void pz_scan(pz *P, pz_tok *t)
+void lz_pov_scan(lz_pov *P, lz_pov_tok *t)
 {
-    pz_frame *f = &P->frames[P->nframes - 1];
+    lz_pov_frame *f = &P->frames[P->nframes - 1];
     skip_space(P, f);
     const char *p = f->p, *e = f->end;
     set_pos(f, t, p);
@@ -349,7 +349,7 @@ void pz_scan(pz *P, pz_tok *t)
         while (q < e && is_alnum(*q))
             q++;
         t->len = (int)(q - p);
-        t->kw = pz_kw_lookup(&P->kwt, p, t->len);
+        t->kw = lz_pov_kw_lookup(&P->kwt, p, t->len);
         t->type = t->kw ? TK_KW : TK_IDENT;
         f->p = q;
         return;
@@ -374,7 +374,7 @@ void pz_scan(pz *P, pz_tok *t)
         }
         if (q >= e) {
             f->p = q;
-            pz_fatal_at(P, t, "unterminated string (no closing '\"')");
+            lz_pov_fatal_at(P, t, "unterminated string (no closing '\"')");
         }
         t->type = TK_STR;
         t->s = p + 1;
@@ -391,12 +391,12 @@ void pz_scan(pz *P, pz_tok *t)
             q++;
         if (q == n) {
             f->p = p + 1;
-            pz_fatal_at(P, t, "expected a directive name after '#'");
+            lz_pov_fatal_at(P, t, "expected a directive name after '#'");
         }
         t->type = TK_DIRECTIVE;
         t->s = n;
         t->len = (int)(q - n);
-        t->kw = pz_kw_lookup(&P->kwt, n, t->len);
+        t->kw = lz_pov_kw_lookup(&P->kwt, n, t->len);
         f->p = q;
         return;
     }
@@ -414,8 +414,8 @@ void pz_scan(pz *P, pz_tok *t)
         return;
     }
     if (c < 32 || c > 126)
-        pz_fatal_at(P, t, "unexpected character (byte 0x%02x)", (unsigned)c);
-    pz_fatal_at(P, t, "unexpected character '%c'", c);
+        lz_pov_fatal_at(P, t, "unexpected character (byte 0x%02x)", (unsigned)c);
+    lz_pov_fatal_at(P, t, "unexpected character '%c'", c);
 }
 
 /* ---- skipping (false #if branches, #macro bodies, finished loops) ---- */
@@ -432,19 +432,19 @@ static int opens_block(int kw)
  * after the directive's name, stores the directive in P->cur and returns its
  * keyword.  An end of text first is fatal, reported at `opened`.
  */
-int pz_skip_to(pz *P, const pz_tok *opened, const char *what, int stops)
+int lz_pov_skip_to(lz_pov *P, const lz_pov_tok *opened, const char *what, int stops)
 {
-    pz_frame *f = &P->frames[P->nframes - 1];
+    lz_pov_frame *f = &P->frames[P->nframes - 1];
     int depth = 0;
     for (;;) {
         skip_space(P, f);
         const char *p = f->p, *e = f->end;
         if (p >= e)
-            pz_fatal_at(P, opened, "%s has no matching #end", what);
+            lz_pov_fatal_at(P, opened, "%s has no matching #end", what);
         int c = (unsigned char)*p;
         if (c == '#') {
-            pz_tok t;
-            pz_scan(P, &t);
+            lz_pov_tok t;
+            lz_pov_scan(P, &t);
             if (opens_block(t.kw)) {
                 depth++;
             } else if (t.kw == KW_end) {
@@ -462,8 +462,8 @@ int pz_skip_to(pz *P, const pz_tok *opened, const char *what, int stops)
             continue;
         }
         if (c == '"') {
-            pz_tok t;
-            pz_scan(P, &t);
+            lz_pov_tok t;
+            lz_pov_scan(P, &t);
             continue;
         }
         if (is_alnum(c) || c == '.') {
@@ -480,7 +480,7 @@ int pz_skip_to(pz *P, const pz_tok *opened, const char *what, int stops)
 /* ---- the mesh2 fast path ---- */
 
 /* White space only (a comment or anything else makes the fast path give up). */
-static const char *fast_ws(pz_frame *f, const char *p)
+static const char *fast_ws(lz_pov_frame *f, const char *p)
 {
     const char *e = f->end;
     while (p < e) {
@@ -512,11 +512,11 @@ static const char *fast_num(const char *p, const char *e, double *out)
     return p;
 }
 
-int pz_fast_vector(pz *P, double *out, int maxn)
+int lz_pov_fast_vector(lz_pov *P, double *out, int maxn)
 {
     if (P->nback)
         return 0;
-    pz_frame *f = &P->frames[P->nframes - 1];
+    lz_pov_frame *f = &P->frames[P->nframes - 1];
     const char *save = f->p, *save_ls = f->line_start;
     int save_line = f->line;
     const char *p = fast_ws(f, f->p), *e = f->end;
@@ -553,11 +553,11 @@ fail:
     return 0;
 }
 
-int pz_fast_comma(pz *P)
+int lz_pov_fast_comma(lz_pov *P)
 {
     if (P->nback)
         return 0;
-    pz_frame *f = &P->frames[P->nframes - 1];
+    lz_pov_frame *f = &P->frames[P->nframes - 1];
     const char *save = f->p, *save_ls = f->line_start;
     int save_line = f->line;
     const char *p = fast_ws(f, f->p);
