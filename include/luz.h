@@ -116,6 +116,7 @@ typedef struct luz_parse_options {
     const char *const *include_dirs; /* searched after the scene's folder, in order */
     size_t include_dir_count;
     int no_system_includes;          /* 1: do not search POV-Ray's installed include folder */
+    int image_width, image_height;   /* what image_width/image_height read; 0: 640 x 480 */
 } luz_parse_options;
 
 LUZ_API void luz_parse_options_init(luz_parse_options *opt);

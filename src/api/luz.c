@@ -199,6 +199,8 @@ static void to_opts(const luz_parse_options *opt, lz_parse_opts *o)
         o->include_dirs = opt->include_dirs;
         o->ninclude_dirs = opt->include_dir_count;
         o->no_system_includes = opt->no_system_includes;
+        o->image_width = opt->image_width;
+        o->image_height = opt->image_height;
     }
 }
 

@@ -388,6 +388,8 @@ int main(int argc, char **argv)
     luz_parse_options_init(&popt);
     popt.include_dirs = o.include_dirs;
     popt.include_dir_count = o.ninclude;
+    popt.image_width = o.width;
+    popt.image_height = o.height;
     luz_status ls;
     if (!o.scene)
         ls = luz_scene_load_default(scene);

@@ -124,5 +124,9 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n' > "$TMP/badidx.obj"
 expect cli_mesh_bad_index 1 'badidx.obj:4:' -- -q -W 16 -H 12 "$TMP/badidx.obj" -o "$TMP/badidx.png"
 if [ -e "$TMP/badidx.png" ]; then bad cli_mesh_bad_index_no_output "written"; else ok cli_mesh_bad_index_no_output; fi
 
+# image_width / image_height in the scene follow -W / -H.
+printf '#version 3.7;\nglobal_settings { assumed_gamma 1 }\n#debug concat(str(image_width,0,0), "x", str(image_height,0,0), "\\n")\n' > "$TMP/iw.pov"
+expect cli_image_width_follows_size 0 '^200x100$' -- -W 200 -H 100 "$TMP/iw.pov" -o "$TMP/iw.png"
+
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
