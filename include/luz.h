@@ -182,7 +182,25 @@ typedef struct luz_material_desc {
     int reflection_fresnel;   /* default 0 */
     int conserve_energy;      /* default 0 */
     double ior;               /* default 1 */
+    /* luz-only: the illumination chapter's models (README, "Chapter models"). */
+    int specular_model;       /* LUZ_SPECULAR_POV (default), _PHONG, _BLINN or _ROMNEY */
+    double ks, kn;            /* chapter k_s and exponent n (Phong, Blinn) */
+    double blinn_half_angle_deg; /* > 0: Blinn's n from the half-intensity angle */
+    int ks_rule;              /* 1: k_s = 1 - k_d */
+    int ks_fresnel;           /* 1: k_s is the Fresnel reflectance at the light's angle */
+    double ks_fresnel_ior;    /* its ior; 0: the material's ior */
+    int fresnel_split;        /* 1: reflected/refracted children weighted by exact F_r, 1 - F_r */
+    int conductor;            /* 1: Fresnel of a conductor with index cond_n + i cond_k */
+    luz_color cond_n, cond_k; /* per channel */
 } luz_material_desc;
+
+typedef enum luz_specular_model {
+    LUZ_SPECULAR_POV,    /* POV-Ray's phong and specular terms */
+    LUZ_SPECULAR_PHONG,  /* (R.V)^n, R = 2N(N.L) - L */
+    LUZ_SPECULAR_BLINN,  /* (N.H)^n */
+    LUZ_SPECULAR_ROMNEY, /* (N.L)^2 / d^4, d the distance to the light in scene units */
+    LUZ_SPECULAR_MODEL_COUNT
+} luz_specular_model;
 
 LUZ_API void luz_material_desc_init(luz_material_desc *desc);
 /* Adds a material; *id receives its id (valid for the scene's life). */
@@ -265,7 +283,40 @@ typedef struct luz_light_desc {
     int area_n1, area_n2;
     int adaptive;              /* default 100 */
     int circular, orient;
+    /* luz-only: the illumination chapter's light models. */
+    luz_color ambient;         /* per-light ambient intensity I_a,i; default 0 */
+    int attenuation;           /* LUZ_ATTEN_NONE (default), _INVERSE_SQUARE, _QUADRATIC */
+    double c1, c2, c3;         /* _QUADRATIC: min(1/(c1 + c2 d + c3 d^2), 1) */
+    int chapter_spot;          /* 1: I cos^c(theta) inside the cut-off gamma, 0 outside */
+    double spot_exponent;      /* c */
+    double spot_cutoff_deg;    /* gamma, the cone's half-angle */
+    int distant;               /* 1: a constant-luminance distant light along point_at - position */
+    int area_samples;          /* > 0: stratified-jittered area sampling with this many rays */
+    unsigned area_seed;        /* its fixed seed */
 } luz_light_desc;
+
+typedef enum luz_attenuation {
+    LUZ_ATTEN_NONE,
+    LUZ_ATTEN_INVERSE_SQUARE,  /* 1/d^2 */
+    LUZ_ATTEN_QUADRATIC,       /* min(1/(c1 + c2 d + c3 d^2), 1) */
+    LUZ_ATTEN_COUNT
+} luz_attenuation;
+
+typedef enum luz_tonalization {
+    LUZ_TONAL_POV,     /* POV-Ray's own: smooth where the mesh has normals */
+    LUZ_TONAL_FLAT,    /* one colour per triangle */
+    LUZ_TONAL_GOURAUD, /* the local model at the vertices, colours interpolated */
+    LUZ_TONAL_PHONG,   /* normals interpolated, the model per pixel */
+    LUZ_TONAL_COUNT
+} luz_tonalization;
+
+/*
+ * Sets a mesh object's tonalization; vertex normals are computed
+ * (angle-weighted, averaged only across edges flatter than crease_deg) when
+ * the mode needs them and the mesh has none.
+ */
+LUZ_API luz_status luz_scene_set_tonalization(luz_scene *scene, int object,
+                                              luz_tonalization mode, double crease_deg);
 
 LUZ_API void luz_light_desc_init(luz_light_desc *desc);
 LUZ_API luz_status luz_scene_add_light(luz_scene *scene, const luz_light_desc *desc, int *id);

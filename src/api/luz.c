@@ -20,6 +20,8 @@
 #include "preview/preview.h"
 #include "scene/accel.h"
 #include "scene/scene.h"
+#include "shade/chapter.h"
+#include "geom/chapter.h"
 #include "trace/aov.h"
 #include "trace/trace.h"
 
@@ -392,6 +394,26 @@ luz_status luz_scene_add_material(luz_scene *sc, const luz_material_desc *d, int
     f->refl_min = d->reflection_fresnel ? rgb(0, 0, 0) : f->refl_max;
     f->refl_fresnel = d->reflection_fresnel;
     f->conserve_energy = d->conserve_energy;
+    /* The chapter's models (luz-only). */
+    if ((int)d->specular_model < 0 || d->specular_model >= LUZ_SPECULAR_MODEL_COUNT)
+        return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_add_material: unknown specular model");
+    f->specular_model = (lz_specular_model)d->specular_model; /* same order as LZ_SPECULAR_* */
+    f->ks = d->ks;
+    f->kn = d->kn;
+    if (d->blinn_half_angle_deg > 0) {
+        if (!(d->blinn_half_angle_deg < 90))
+            return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_add_material: half angle >= 90");
+        /* n = -ln 2 / ln(cos beta): the highlight falls to half at beta */
+        f->kn = -log(2.0) / log(cos(d->blinn_half_angle_deg * 3.14159265358979323846 / 180.0));
+    }
+    f->ks_rule = d->ks_rule;
+    f->ks_fresnel = d->ks_fresnel;
+    f->ks_fresnel_ior = d->ks_fresnel_ior;
+    f->fresnel_split = d->fresnel_split;
+    f->conductor = d->conductor;
+    f->cond_n = rgb(d->cond_n.r, d->cond_n.g, d->cond_n.b);
+    f->cond_k = rgb(d->cond_k.r, d->cond_k.g, d->cond_k.b);
+    lz_chapter_finish_resolve(f);
     in->ior = d->ior;
     sc->materials[sc->nmaterials] = t;
     sc->material_interiors[sc->nmaterials] = in;
@@ -694,11 +716,56 @@ luz_status luz_scene_add_light(luz_scene *sc, const luz_light_desc *d, int *id)
         l.circular = d->circular;
         l.orient = d->orient;
     }
+    /* The chapter's light models (luz-only), as the parser sets them. */
+    if ((int)d->attenuation < 0 || d->attenuation >= LUZ_ATTEN_COUNT || d->area_samples < 0 ||
+        d->spot_cutoff_deg < 0 || d->spot_cutoff_deg > 90)
+        return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_add_light: invalid chapter model");
+    l.ambient = rgb(d->ambient.r, d->ambient.g, d->ambient.b);
+    l.atten_kind = d->attenuation;
+    l.c1 = d->c1;
+    l.c2 = d->c2;
+    l.c3 = d->c3;
+    if (d->chapter_spot) {
+        l.chapter_spot = 1;
+        l.spot_exponent = d->spot_exponent;
+        l.spot_cutoff_deg = d->spot_cutoff_deg > 0 ? d->spot_cutoff_deg : 90.0;
+        l.kind = l.parallel ? LZ_LIGHT_PARALLEL : LZ_LIGHT_POINT;
+    }
+    if (d->distant) {
+        l.distant = 1;
+        l.parallel = 1;
+        l.kind = LZ_LIGHT_PARALLEL;
+        l.atten_kind = 0;
+        l.fade_power = 0;
+        l.area = 0;
+    }
+    l.area_samples = l.area ? d->area_samples : 0;
+    l.area_seed = d->area_seed;
     int k = lz_scene_add_light(sc->s, &l);
     if (k < 0)
         return LUZ_ERR_NOMEM;
     if (id)
         *id = k;
+    return LUZ_OK;
+}
+
+luz_status luz_scene_set_tonalization(luz_scene *sc, int object, luz_tonalization mode,
+                                      double crease_deg)
+{
+    luz_status st = check_building(sc, "luz_scene_set_tonalization");
+    if (st)
+        return st;
+    if (object < 0 || (size_t)object >= sc->s->nobjects ||
+        sc->s->objects[object]->shape != LZ_SHAPE_MESH)
+        return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_set_tonalization: %d is not a mesh", object);
+    if ((int)mode < 0 || mode >= LUZ_TONAL_COUNT || !(crease_deg >= 0 && crease_deg <= 180))
+        return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_set_tonalization: invalid mode or angle");
+    lz_mesh *m = sc->s->objects[object]->u.mesh.mesh;
+    m->tonal = (int)mode; /* LUZ_TONAL_* and LZ_TONAL_* share their order */
+    m->crease_deg = crease_deg > 0 ? crease_deg : LZ_CHAPTER_CREASE_DEFAULT;
+    if ((mode == LUZ_TONAL_GOURAUD || mode == LUZ_TONAL_PHONG) && !(m->normals && m->ntris_idx) &&
+        !lz_chapter_mesh_normals(m, m->crease_deg))
+        return fail(sc, LUZ_ERR_NOMEM, "luz_scene_set_tonalization: out of memory");
     return LUZ_OK;
 }
 

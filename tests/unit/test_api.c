@@ -6,6 +6,8 @@
  */
 #include "harness/test.h"
 #include "luz.h"
+#include "preview/preview.h"
+#include "scene/scene.h"
 
 static luz_vec3 vec(double x, double y, double z)
 {
@@ -72,4 +74,48 @@ TEST(api_transform_row_vector_form)
     /* row-vector p' = p M: p = (0,0,1) gives row 2 of M = (m6, m7, m8) */
     CHECK_NEAR(r.m[6], 1, 1e-15);
     CHECK_NEAR(r.m[8], 0, 1e-15);
+}
+
+/* The chapter's models through luz.h land in the scene as the parser would set them. */
+TEST(api_chapter_models)
+{
+    luz_scene *s = luz_scene_create();
+    luz_material_desc m;
+    luz_material_desc_init(&m);
+    m.specular_model = LUZ_SPECULAR_BLINN;
+    m.ks = 0.4;
+    m.blinn_half_angle_deg = 30; /* n = -ln 2 / ln cos 30deg = 4.81884... */
+    int mat;
+    CHECK_EQ(luz_scene_add_material(s, &m, &mat), LUZ_OK);
+    const float v[12] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+    const uint32_t t[12] = {0, 1, 2, 0, 1, 3, 0, 2, 3, 1, 2, 3};
+    int mesh;
+    CHECK_EQ(luz_scene_add_mesh(s, v, 4, t, 4, NULL, mat, &mesh), LUZ_OK);
+    CHECK_EQ(luz_scene_set_tonalization(s, mesh, LUZ_TONAL_GOURAUD, 30), LUZ_OK);
+    CHECK_EQ(luz_scene_set_tonalization(s, mesh, LUZ_TONAL_COUNT, 30), LUZ_ERR_INVALID_ARG);
+    luz_light_desc l;
+    luz_light_desc_init(&l);
+    l.attenuation = LUZ_ATTEN_QUADRATIC;
+    l.c1 = 1;
+    l.c3 = 0.5;
+    l.chapter_spot = 1;
+    l.spot_exponent = 8;
+    l.spot_cutoff_deg = 25;
+    l.ambient.r = l.ambient.g = l.ambient.b = 0.2;
+    CHECK_EQ(luz_scene_add_light(s, &l, NULL), LUZ_OK);
+    const lz_scene *in = lz_api_scene(s);
+    const lz_finish *f = &in->objects[mesh]->texture->finish;
+    CHECK_EQ(f->specular_model, LZ_SPECULAR_BLINN);
+    CHECK_NEAR(f->kn, 4.818841, 1e-5);
+    CHECK_NEAR(f->ks, 0.4, 0);
+    const lz_mesh *me = in->objects[mesh]->u.mesh.mesh;
+    CHECK_EQ(me->tonal, 2);
+    CHECK(me->normals != NULL); /* computed: the mesh had none */
+    CHECK_EQ(in->lights[0].atten_kind, 2);
+    CHECK_NEAR(in->lights[0].c3, 0.5, 0);
+    CHECK(in->lights[0].chapter_spot);
+    CHECK_NEAR(in->lights[0].spot_cutoff_deg, 25, 0);
+    CHECK_NEAR(in->lights[0].ambient.g, 0.2, 0);
+    CHECK_EQ(luz_scene_commit(s), LUZ_OK);
+    luz_scene_destroy(s);
 }
