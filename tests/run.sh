@@ -64,6 +64,13 @@ if [ -z "$T" ]; then
     grep -E '^FAIL|^    ' "$log/symbols.txt"
     count symbols "$log/symbols.txt"
 
+    if command -v povray > /dev/null 2>&1; then
+        echo "== chapter scenes with a POV-Ray equivalent (tools/gallery.sh --xcheck)"
+        sh tools/gallery.sh --xcheck > "$log/chapter.txt" 2>&1
+        grep -E '^FAIL' "$log/chapter.txt"
+        count chapter "$log/chapter.txt"
+    fi
+
     if [ -f tools/crosscheck.sh ]; then
         echo "== cross-check against POV-Ray (tools/crosscheck.sh)"
         sh tools/crosscheck.sh > "$log/crosscheck.txt" 2>&1

@@ -33,7 +33,7 @@ if [ $XCHECK = 1 ]; then
     IMGDIFF=${IMGDIFF:-build/tools/imgdiff}
     POVRAY=${POVRAY:-povray}
     command -v "$POVRAY" >/dev/null 2>&1 || { echo "gallery: no $POVRAY on PATH" >&2; exit 2; }
-    bad=0
+    bad=0 npass=0 nfail=0
     for name in $(grep -v '^#' "$SRC/xcheck.list"); do
         sc=$SRC/$name.pov
         "$POVRAY" +I"$sc" +O"$OUT/$name.pov.ppm" +W160 +H120 -A -D -GA +FP16 File_Gamma=1.0 \
@@ -42,11 +42,14 @@ if [ $XCHECK = 1 ]; then
             </dev/null 2>"$OUT/$name.luz.log"
         if res=$("$IMGDIFF" "$OUT/$name.pov.ppm" "$OUT/$name.luz.ppm" 2>&1); then
             echo "PASS $name: $(echo "$res" | tail -1 | sed 's/^.*160x120 //')"
+            npass=$((npass + 1))
         else
             echo "FAIL $name: $(echo "$res" | tail -1)"
+            nfail=$((nfail + 1))
             bad=1
         fi
     done
+    echo "$npass passed, $nfail failed"
     exit $bad
 fi
 
