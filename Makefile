@@ -67,7 +67,7 @@ CLI_SRC := src/cli/main.c src/cli/progress.c
 LIB_OBJ := $(LIB_SRC:%.c=build/obj/%.o)
 CLI_OBJ := $(CLI_SRC:%.c=build/obj/%.o)
 
-.PHONY: all clean install uninstall test unit crosscheck references run bench config tools
+.PHONY: all clean install uninstall test unit crosscheck references run bench config tools fuzz
 all: build/luz build/libluz.a build/libluz.so tools
 
 build/obj/%.o: %.c
@@ -171,39 +171,12 @@ clean:
 
 -include $(LIB_OBJ:.o=.d) $(CLI_OBJ:.o=.d) $(TEST_LIB_OBJ:.o=.d) $(TEST_OBJ:.o=.d)
 
-# ---- bench and mesh tools (bvh branch) ----
-# Self-contained: `make bench` (luz's BVH vs Embree when libembree-dev is
-# installed; Embree is linked into the benchmark only, never into luz),
-# build/tools/mesh2pov.  Until src/meshio/module.mk is included with the
-# other modules above, its objects are built here and linked beside
-# libluz.a, and its tests run with `make meshio-test`.
+# ---- the benchmark and the mesh tools ----
+# `make bench`: luz's BVH on the RAYS.md ray sets, side by side with Embree when
+# libembree-dev is installed (Embree is linked into the benchmark only, never into
+# luz), then the mesh scenes rendered by luz and by POV-Ray (tools/bench/render.sh).
 MODELS ?= ../shared/models
 BENCH_ARGS ?=
-ifeq ($(filter src/meshio/%,$(LIB_SRC)),)
-LZ_SAVED_TEST_SRC := $(TEST_SRC)
-LZ_SAVED_LIB_SRC := $(LIB_SRC)
-include src/meshio/module.mk
-MESHIO_SRC := $(filter-out $(LZ_SAVED_LIB_SRC),$(LIB_SRC))
-LIB_SRC := $(LZ_SAVED_LIB_SRC)
-TEST_SRC := $(LZ_SAVED_TEST_SRC)
-MESHIO_OBJ := $(MESHIO_SRC:%.c=build/obj/%.o)
-MESHIO_TEST_OBJ := $(MESHIO_SRC:%.c=build/test/%.o) build/test/tests/unit/test_meshio.o
-.PHONY: meshio-test
-build/test/registry-meshio.c: tests/unit/test_meshio.c tests/harness/registry.sh
-	@mkdir -p $(dir $@)
-	$(Q)sh tests/harness/registry.sh tests/unit/test_meshio.c > $@.tmp && mv $@.tmp $@
-build/test/registry-meshio.o: build/test/registry-meshio.c
-	$(Q)$(CC) $(TEST_CFLAGS) -c $< -o $@
-build/test/unit-meshio: $(MESHIO_TEST_OBJ) build/test/tests/harness/runner.o build/test/registry-meshio.o $(TEST_LIB_OBJ)
-	@$(if $(Q),echo "  LD      $@")
-	$(Q)$(CC) $(TEST_CFLAGS) $(LDFLAGS) -o $@ $^ $(LZ_LIBS)
-meshio-test: build/test/unit-meshio
-	@./build/test/unit-meshio $(T)
--include $(MESHIO_OBJ:.o=.d) $(MESHIO_TEST_OBJ:.o=.d)
-else
-MESHIO_OBJ :=
-endif
-
 EMBREE_LIBS := $(shell $(PKG_CONFIG) --libs embree3 2>/dev/null)
 EMBREE_CFLAGS := $(shell $(PKG_CONFIG) --cflags embree3 2>/dev/null)
 ifeq ($(EMBREE_LIBS),)
@@ -220,12 +193,12 @@ build/obj/tools/bench/bench.o: tools/bench/bench.c
 	@$(if $(Q),echo "  CC      $<")
 	$(Q)$(CC) $(LZ_CPPFLAGS) $(CPPFLAGS) $(BENCH_DEFS) -std=gnu99 -Wall -Wextra -pthread $(CFLAGS) -MMD -MP -c $< -o $@
 
-build/tools/bench: build/obj/tools/bench/bench.o $(MESHIO_OBJ) build/libluz.a
+build/tools/bench: build/obj/tools/bench/bench.o build/libluz.a
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  LD      $@")
 	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(EMBREE_LIBS) $(LZ_LIBS)
 
-build/tools/mesh2pov: build/obj/tools/mesh2pov.o $(MESHIO_OBJ) build/libluz.a
+build/tools/mesh2pov: build/obj/tools/mesh2pov.o build/libluz.a
 	@mkdir -p $(dir $@)
 	@$(if $(Q),echo "  LD      $@")
 	$(Q)$(CC) $(CFLAGS) $(LDFLAGS) -o $@ $^ $(LZ_LIBS)
@@ -238,7 +211,7 @@ bench: build/tools/bench build/tools/mesh2pov build/luz build/tools/imgdiff
 
 -include build/obj/tools/bench/bench.d
 
-# ---- optional GL preview (preview branch) ----
+# ---- the optional GL preview (OSMesa) and window (GLFW) ----
 # The OSMesa preview (--preview-gl) and the GLFW window (--window) are
 # optional.  WITH_OSMESA / WITH_GLFW = auto (use the library if pkg-config
 # finds it), yes (stop if it is missing) or no.  Only the preview objects
@@ -323,7 +296,7 @@ test: build/test/preview_window
 
 -include $(LZ_PREVIEW_OBJ:.o=.d) $(LZ_PREVIEW_TOBJ:.o=.d) $(LZ_PREVIEW_TEST_OBJ:.o=.d)
 
-# ---- gallery (chapter branch) ----
+# ---- the illumination chapter's gallery ----
 # The illumination chapter's scenes (reference_scenes/chapter/) on one page.
 .PHONY: gallery
 gallery: build/luz
