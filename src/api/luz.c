@@ -23,6 +23,7 @@
 #include "shade/chapter.h"
 #include "geom/chapter.h"
 #include "trace/aov.h"
+#include "trace/raytree.h"
 #include "trace/trace.h"
 
 struct luz_scene {
@@ -1010,28 +1011,38 @@ luz_status luz_render(luz_scene *sc, const luz_render_options *opt, luz_image *i
     return LUZ_OK;
 }
 
-luz_status luz_scene_intersect(luz_scene *sc, luz_vec3 o, luz_vec3 d, luz_hit *out)
+/* The checks and set-up the single-ray calls share: a committed scene, a unit direction. */
+static luz_status single_ray(luz_scene *sc, luz_vec3 o, luz_vec3 d, int have_out, const char *fn,
+                             lz_ray *r)
 {
-    if (!sc || !out || !finite3(o) || !finite3(d))
-        return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_intersect: invalid ray");
+    if (!sc || !have_out || !finite3(o) || !finite3(d))
+        return fail(sc, LUZ_ERR_INVALID_ARG, "%s: invalid ray", fn);
     luz_status st = ensure_committed(sc);
     if (st)
         return st;
+    r->o = V(o);
+    r->d = v3_norm(V(d));
+    if (v3_len(r->d) == 0)
+        return fail(sc, LUZ_ERR_INVALID_ARG, "%s: zero direction", fn);
+    return LUZ_OK;
+}
+
+luz_status luz_scene_intersect(luz_scene *sc, luz_vec3 o, luz_vec3 d, luz_hit *out)
+{
     lz_ray r;
-    r.o = V(o);
-    r.d = v3_norm(V(d));
-    if (v3_len(r.d) == 0)
-        return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_intersect: zero direction");
+    luz_status st = single_ray(sc, o, d, out != NULL, "luz_scene_intersect", &r);
+    if (st)
+        return st;
     memset(out, 0, sizeof *out);
     lz_hit h;
-    if (!lz_scene_closest(sc->s, &r, 1e-4, HUGE_VAL, 0, &h))
+    if (!lz_scene_closest(sc->s, &r, LZ_MIN_ISECT_DEPTH, HUGE_VAL, 0, &h))
         return LUZ_OK;
     lz_vec3 ng, ns;
     lz_geom_normal(&h, &r, &ng, &ns);
     if (h.obj->flags & LZ_OBJ_INVERSE)
         ns = v3_neg(ns);
     if (v3_dot(ns, r.d) > 0)
-        ns = v3_neg(ns);
+        ns = v3_neg(ns); /* facing the ray, as the tracer shades (section 2.0) */
     out->hit = 1;
     out->t = h.t;
     out->object = h.obj->id;
@@ -1042,16 +1053,10 @@ luz_status luz_scene_intersect(luz_scene *sc, luz_vec3 o, luz_vec3 d, luz_hit *o
 
 luz_status luz_scene_trace(luz_scene *sc, luz_vec3 o, luz_vec3 d, luz_color *out)
 {
-    if (!sc || !out || !finite3(o) || !finite3(d))
-        return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_trace: invalid ray");
-    luz_status st = ensure_committed(sc);
+    lz_ray r;
+    luz_status st = single_ray(sc, o, d, out != NULL, "luz_scene_trace", &r);
     if (st)
         return st;
-    lz_ray r;
-    r.o = V(o);
-    r.d = v3_norm(V(d));
-    if (v3_len(r.d) == 0)
-        return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_trace: zero direction");
     lz_rgb c = lz_trace_primary(sc->s, &r);
     out->r = c.r;
     out->g = c.g;
