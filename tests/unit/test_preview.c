@@ -583,10 +583,13 @@ static void judge(int with_floor)
         lz_vec3 n = v3_norm(v3(v[3 * i], v[3 * i + 1], v[3 * i + 2] - 5));
         nrm[3 * i] = (float)n.x, nrm[3 * i + 1] = (float)n.y, nrm[3 * i + 2] = (float)n.z;
     }
-    CHECK_EQ(luz_scene_add_mesh(s, v, (size_t)nv, t, (size_t)nt, with_floor == 3 ? nrm : NULL,
-                                mat, NULL),
+    int mesh_id = -1;
+    CHECK_EQ(luz_scene_add_mesh(s, v, (size_t)nv, t, (size_t)nt,
+                                with_floor == 3 || with_floor == 4 ? nrm : NULL, mat, &mesh_id),
              LUZ_OK);
-    if (with_floor >= 2) {
+    if (with_floor == 4) /* the chapter's Gouraud tonalization: the model at the vertices */
+        CHECK_EQ(luz_scene_set_tonalization(s, mesh_id, LUZ_TONAL_GOURAUD, 60), LUZ_OK);
+    if (with_floor == 2 || with_floor == 3) {
         luz_light_desc l;
         luz_light_desc_init(&l);
         l.kind = LUZ_LIGHT_PARALLEL;
@@ -657,7 +660,7 @@ static void judge(int with_floor)
         }
         fprintf(stderr, "    measured%s: %d of %d covered pixels differ by more than 1e-4 (max %.3g)\n",
                 with_floor == 2 ? " (see-through)" : with_floor == 3 ? " (smooth)"
-                : with_floor ? " (with floor)" : "", differ,
+                : with_floor == 4 ? " (gouraud)" : with_floor ? " (with floor)" : "", differ,
                 covered, maxd);
         CHECK(covered > 1000);
         if (with_floor == 3) {
@@ -818,6 +821,20 @@ TEST(preview_matches_tracer_see_through_mesh)
  * specks that per-vertex lighting cannot have.  The strict partner for
  * GL_SMOOTH is the chapter's `gouraud` tonalization (a later issue).
  */
+/*
+ * The judge of the chapter's Gouraud tonalization: luz evaluates its local
+ * model at the mesh vertices and interpolates the colours, as GL's
+ * fixed-function per-vertex lighting with GL_SMOOTH does, so the two
+ * independent implementations must agree pixel by pixel (the same 0.5%
+ * budget as the flat case, for pixels on triangle edges that GL's
+ * rasterisation rules and the tracer's edge test assign differently).
+ */
+TEST(preview_matches_tracer_gouraud_mesh)
+{
+    if (lz_preview_have_osmesa())
+        judge(4);
+}
+
 TEST(preview_smooth_mesh_close_to_tracer)
 {
     if (lz_preview_have_osmesa())
