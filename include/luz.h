@@ -474,7 +474,7 @@ typedef struct luz_window_options {
     const char *save_path;     /* the S key writes the image here; NULL: S does nothing */
     int save_bits;             /* as luz_write_options */
     int save_linear;
-    const char *watch_path;    /* non-NULL: re-render when this scene file changes */
+    const char *watch_path;    /* non-NULL: re-render when this scene file or its includes change */
     const luz_parse_options *watch_parse; /* options for re-loading it */
 } luz_window_options;
 

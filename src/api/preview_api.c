@@ -78,6 +78,7 @@ luz_status luz_window_run(luz_scene *sc, const luz_window_options *opt)
     lz_scene_watch watch;
     if (o.watch_path) {
         lz_scene_watch_init(&watch, o.watch_path, o.watch_parse);
+        lz_scene_watch_track(&watch, lz_api_scene(sc)); /* its includes too */
         w.watch = lz_scene_watch_poll;
         w.watch_user = &watch;
     }

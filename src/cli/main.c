@@ -73,7 +73,7 @@ static void usage(FILE *f)
           "                   shadows, reflection or refraction\n"
           "  --window         show the render in a window as it fills in; R re-render,\n"
           "                   S save to the output file, Q/Esc quit, drag to orbit the camera\n"
-          "  --watch          with --window: re-render when the scene file changes\n"
+          "  --watch          with --window: re-render when the scene file or an include changes\n"
           "  --help           this text\n"
           "  --version        the version\n"
           "\n"

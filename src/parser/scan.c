@@ -134,6 +134,7 @@ lz_pov_src *lz_pov_load_file(lz_pov *P, const char *path, const lz_pov_tok *wher
             close(fd);
             lz_pov_src *s = new_src(P, map, size, path);
             s->mapped = 1;
+            lz_scene_add_file(P->scene, path); /* for --watch */
             return s;
         }
     }
@@ -153,6 +154,7 @@ lz_pov_src *lz_pov_load_file(lz_pov *P, const char *path, const lz_pov_tok *wher
     }
     close(fd);
     buf[len] = '\0';
+    lz_scene_add_file(P->scene, path); /* for --watch */
     return new_src(P, buf, len, path);
 }
 

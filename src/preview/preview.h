@@ -114,16 +114,23 @@ luz_status lz_preview_window(const lz_scene *s, const lz_window_opts *o, char *e
 /*
  * --watch for a scene file (support.c): lz_scene_watch_poll is an
  * lz_watch_fn taking an lz_scene_watch as user.  It re-parses and commits
- * the file when its modification time changes (files it includes are not
- * watched) and owns the scenes it loads; free them with lz_scene_watch_free
+ * the scene when the modification time of the scene file or of a file it
+ * included changes (lz_scene_watch_track takes that list from a loaded
+ * scene), and owns the scenes it loads; free them with lz_scene_watch_free
  * after lz_preview_window returns.  report (optional) sees every loaded
  * scene, e.g. to print its diagnostics.
  */
+enum { LZ_WATCH_MAX_FILES = 64 };
+
 typedef struct lz_scene_watch {
     const char *path;
     const luz_parse_options *popt;
-    long long sec;
+    long long sec;   /* the scene file's modification time */
     long nsec;
+    int nfiles;      /* included files, with their modification times */
+    char *files[LZ_WATCH_MAX_FILES];
+    long long fsec[LZ_WATCH_MAX_FILES];
+    long fnsec[LZ_WATCH_MAX_FILES];
     luz_scene *cur, *old;
     void (*report)(void *user, const luz_scene *scene);
     void *report_user;
@@ -131,6 +138,8 @@ typedef struct lz_scene_watch {
 
 void lz_scene_watch_init(lz_scene_watch *w, const char *path, const luz_parse_options *popt);
 int lz_scene_watch_poll(void *user, const lz_scene **scene, char *msg, size_t msgsize);
+/* Watches the files s was read from too (besides the scene file itself). */
+void lz_scene_watch_track(lz_scene_watch *w, const lz_scene *s);
 void lz_scene_watch_free(lz_scene_watch *w);
 
 /* The S key (support.c): lz_save_file is an lz_save_fn taking an lz_save_target as user. */

@@ -9,9 +9,11 @@
  *     CLI's output path and encoding.
  */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 
+#include "base/diag.h"
 #include "image/image.h"
 #include "preview/preview.h"
 
@@ -33,15 +35,52 @@ void lz_scene_watch_init(lz_scene_watch *w, const char *path, const luz_parse_op
     file_mtime(path, &w->sec, &w->nsec);
 }
 
+void lz_scene_watch_track(lz_scene_watch *w, const lz_scene *s)
+{
+    for (int i = 0; i < w->nfiles; i++)
+        free(w->files[i]);
+    w->nfiles = 0;
+    for (size_t i = 0; s && i < s->nfiles && w->nfiles < LZ_WATCH_MAX_FILES; i++) {
+        if (strcmp(s->files[i], w->path) == 0)
+            continue;
+        char *c = lz_strdup(s->files[i]);
+        if (!c)
+            break;
+        w->files[w->nfiles] = c;
+        if (!file_mtime(c, &w->fsec[w->nfiles], &w->fnsec[w->nfiles]))
+            w->fsec[w->nfiles] = w->fnsec[w->nfiles] = -1;
+        w->nfiles++;
+    }
+}
+
+/* 1 if the scene file or one of its included files changed since last seen (and notes it). */
+static int files_changed(lz_scene_watch *w)
+{
+    long long sec;
+    long nsec;
+    int changed = 0;
+    if (file_mtime(w->path, &sec, &nsec) && (sec != w->sec || nsec != w->nsec)) {
+        w->sec = sec;
+        w->nsec = nsec;
+        changed = 1;
+    }
+    for (int i = 0; i < w->nfiles; i++) {
+        if (!file_mtime(w->files[i], &sec, &nsec))
+            sec = nsec = -1;
+        if (sec != w->fsec[i] || nsec != w->fnsec[i]) {
+            w->fsec[i] = sec;
+            w->fnsec[i] = nsec;
+            changed = 1;
+        }
+    }
+    return changed;
+}
+
 int lz_scene_watch_poll(void *user, const lz_scene **scene, char *msg, size_t msgsize)
 {
     lz_scene_watch *w = user;
-    long long sec;
-    long nsec;
-    if (!file_mtime(w->path, &sec, &nsec) || (sec == w->sec && nsec == w->nsec))
+    if (!files_changed(w))
         return 0;
-    w->sec = sec;
-    w->nsec = nsec;
     luz_scene *s = luz_scene_create();
     if (!s) {
         snprintf(msg, msgsize, "out of memory");
@@ -62,11 +101,13 @@ int lz_scene_watch_poll(void *user, const lz_scene **scene, char *msg, size_t ms
     w->old = w->cur;
     w->cur = s;
     *scene = lz_api_scene(s);
+    lz_scene_watch_track(w, *scene);
     return 1;
 }
 
 void lz_scene_watch_free(lz_scene_watch *w)
 {
+    lz_scene_watch_track(w, NULL);
     luz_scene_destroy(w->old);
     luz_scene_destroy(w->cur);
     w->old = w->cur = NULL;

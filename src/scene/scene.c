@@ -126,6 +126,7 @@ void lz_scene_free(lz_scene *s)
         free(s->objects[i]);
     free(s->objects);
     free(s->lights);
+    free(s->files);
     if (s->pool) {
         for (size_t i = 0; i < s->pool->count; i++)
             free(s->pool->blocks[i]);
@@ -224,4 +225,24 @@ void *lz_scene_alloc(lz_scene *s, size_t size)
     if (p)
         memset(p, 0, size);
     return p;
+}
+
+int lz_scene_add_file(lz_scene *s, const char *path)
+{
+    for (size_t i = 0; i < s->nfiles; i++)
+        if (strcmp(s->files[i], path) == 0)
+            return 1;
+    if (s->nfiles == s->cap_files) {
+        size_t ncap = s->cap_files ? s->cap_files * 2 : 8;
+        const char **n = realloc(s->files, ncap * sizeof *n);
+        if (!n)
+            return 0;
+        s->files = n;
+        s->cap_files = ncap;
+    }
+    const char *c = lz_scene_intern(s, path);
+    if (!c)
+        return 0;
+    s->files[s->nfiles++] = c;
+    return 1;
 }

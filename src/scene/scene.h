@@ -242,6 +242,9 @@ typedef struct lz_scene {
     struct lz_pool *pool;
     struct lz_accel *accel; /* built at commit (bvh/) */
     int committed;
+    /* The files the scene was read from (the scene file, then its includes), interned. */
+    const char **files;
+    size_t nfiles, cap_files;
 } lz_scene;
 
 /* Defaults (POV-Ray 3.7's, povray-semantics.md). */
@@ -265,6 +268,8 @@ void *lz_scene_alloc(lz_scene *s, size_t size);
 /* Adds an object (copied); returns its id or -1 on out of memory. */
 int lz_scene_add_object(lz_scene *s, const lz_object *o);
 int lz_scene_add_light(lz_scene *s, const lz_light *l);
+/* Records a file the scene was read from (once each); 0 on out of memory. */
+int lz_scene_add_file(lz_scene *s, const char *path);
 
 #endif
 

@@ -4,7 +4,11 @@
  * each named after the bug.
  */
 #include "harness/test.h"
+#include <sys/stat.h>
+#include <sys/time.h>
+
 #include "parser/parser.h"
+#include "preview/preview.h"
 #include "scene/scene.h"
 
 static lz_scene *parse(const char *text, lz_diag_list *d)
@@ -57,4 +61,45 @@ TEST(regress_checker_two_rgb_colours)
     }
     lz_diag_free(&d);
     lz_scene_free(s);
+}
+
+/* --watch must also notice a change to a file the scene includes (issue 6). */
+TEST(regress_watch_sees_included_files)
+{
+    mkdir("build/test/watch", 0755);
+    FILE *f = fopen("build/test/watch/a.pov", "w");
+    CHECK(f != NULL);
+    if (!f)
+        return;
+    fputs("#version 3.7;\nglobal_settings { assumed_gamma 1 }\n#include \"b.inc\"\n"
+          "sphere { 0, R pigment { rgb 1 } }\n", f);
+    fclose(f);
+    f = fopen("build/test/watch/b.inc", "w");
+    fputs("#declare R = 1;\n", f);
+    fclose(f);
+    struct timeval tv[2] = {{1000000, 0}, {1000000, 0}};
+    utimes("build/test/watch/a.pov", tv);
+    utimes("build/test/watch/b.inc", tv);
+    luz_scene *sc = luz_scene_create();
+    CHECK_EQ(luz_scene_load_pov_file(sc, "build/test/watch/a.pov", NULL), LUZ_OK);
+    CHECK_EQ(luz_scene_commit(sc), LUZ_OK);
+    const lz_scene *s = lz_api_scene(sc);
+    CHECK_EQ(s->nfiles, 2);
+    lz_scene_watch w;
+    lz_scene_watch_init(&w, "build/test/watch/a.pov", NULL);
+    lz_scene_watch_track(&w, s);
+    CHECK_EQ(w.nfiles, 1);
+    const lz_scene *ns = NULL;
+    char msg[256];
+    CHECK_EQ(lz_scene_watch_poll(&w, &ns, msg, sizeof msg), 0);
+    f = fopen("build/test/watch/b.inc", "w");
+    fputs("#declare R = 2;\n", f);
+    fclose(f);
+    struct timeval tv2[2] = {{2000000, 0}, {2000000, 0}};
+    utimes("build/test/watch/b.inc", tv2);
+    CHECK_EQ(lz_scene_watch_poll(&w, &ns, msg, sizeof msg), 1);
+    CHECK(ns != NULL && ns->nobjects == 1 && ns->objects[0]->u.sphere.radius == 2);
+    CHECK_EQ(lz_scene_watch_poll(&w, &ns, msg, sizeof msg), 0);
+    lz_scene_watch_free(&w);
+    luz_scene_destroy(sc);
 }
