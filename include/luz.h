@@ -234,13 +234,19 @@ LUZ_API luz_status luz_scene_add_mesh(luz_scene *scene, const float *vertices,
 LUZ_API luz_status luz_scene_add_mesh_file(luz_scene *scene, const char *path, int material,
                                            int *id);
 
+/* Flags of luz_scene_load_mesh_framed. */
+enum {
+    LUZ_MESH_Z_UP = 1u << 0 /* the model is z-up (as San Miguel): turn it (x,y,z) -> (x,z,-y) */
+};
+
 /*
  * Loads a mesh file into an empty scene and frames it: a camera looking at
  * the model from the front-left-above so it fills the view for an image of
  * the given aspect (width / height), a key light, a fill light and a
- * checker floor under the model.  For `luz model.ply`.
+ * checker floor under the model.  For `luz model.ply`.  flags: LUZ_MESH_*.
  */
-LUZ_API luz_status luz_scene_load_mesh_framed(luz_scene *scene, const char *path, double aspect);
+LUZ_API luz_status luz_scene_load_mesh_framed(luz_scene *scene, const char *path, double aspect,
+                                              unsigned flags);
 
 /*
  * An affine transform in POV-Ray's form: p' = p * M, M given by its 12

@@ -28,7 +28,18 @@ luz_status luz_scene_add_mesh_file(luz_scene *sc, const char *path, int material
     return st;
 }
 
-luz_status luz_scene_load_mesh_framed(luz_scene *sc, const char *path, double aspect)
+/* (x, y, z) -> (x, z, -y): a z-up model stood up in POV-Ray's y-up frame. */
+static void z_up(float *v, uint32_t n)
+{
+    for (uint32_t i = 0; v && i < n; i++) {
+        float y = v[3 * i + 1], z = v[3 * i + 2];
+        v[3 * i + 1] = z;
+        v[3 * i + 2] = -y;
+    }
+}
+
+luz_status luz_scene_load_mesh_framed(luz_scene *sc, const char *path, double aspect,
+                                      unsigned flags)
 {
     if (!sc || !path || !(aspect > 0) || !isfinite(aspect))
         return lz_api_fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_load_mesh_framed: bad argument");
@@ -39,6 +50,10 @@ luz_status luz_scene_load_mesh_framed(luz_scene *sc, const char *path, double as
     if (m.nverts == 0 || m.ntris == 0) {
         lz_mesh_arrays_free(&m);
         return lz_api_fail(sc, LUZ_ERR_PARSE, "%s: the mesh has no triangles", path);
+    }
+    if (flags & LUZ_MESH_Z_UP) {
+        z_up(m.verts, m.nverts);
+        z_up(m.normals, m.nnormals);
     }
     double lo[3] = {HUGE_VAL, HUGE_VAL, HUGE_VAL}, hi[3] = {-HUGE_VAL, -HUGE_VAL, -HUGE_VAL};
     for (uint32_t i = 0; i < m.nverts; i++)

@@ -26,6 +26,7 @@ typedef struct cli_options {
     int antialias, aa_depth, jitter;
     int preview_gl, window, watch;
     int exr_float, exr_compression;
+    int z_up;
     unsigned layers;
     double aa_threshold;
     const char *include_dirs[MAX_INCLUDE_DIRS];
@@ -61,6 +62,7 @@ static void usage(FILE *f)
           "\n"
           "Scene:\n"
           "  -I DIR           add an include folder (POV-Ray's +LDIR also works)\n"
+          "  --z-up           a mesh file is z-up (as San Miguel): stand it up\n"
           "\n"
           "Running:\n"
           "  -t N             threads (0 or absent: all cores); the image is the same for any N\n"
@@ -180,6 +182,8 @@ static int parse_args(int argc, char **argv, cli_options *o)
                    luz_has_feature("osmesa") ? "yes" : "no",
                    luz_has_feature("glfw") ? "yes" : "no");
             return EXIT_OK;
+        } else if (strcmp(a, "--z-up") == 0) {
+            o->z_up = 1;
         } else if (strcmp(a, "--float") == 0) {
             o->exr_float = 1;
         } else if (strcmp(a, "--exr-compression") == 0) {
@@ -394,7 +398,8 @@ int main(int argc, char **argv)
     if (!o.scene)
         ls = luz_scene_load_default(scene);
     else if (ends_with(o.scene, ".ply") || ends_with(o.scene, ".obj"))
-        ls = luz_scene_load_mesh_framed(scene, o.scene, (double)o.width / o.height);
+        ls = luz_scene_load_mesh_framed(scene, o.scene, (double)o.width / o.height,
+                                        o.z_up ? LUZ_MESH_Z_UP : 0u);
     else
         ls = luz_scene_load_pov_file(scene, o.scene, &popt);
     print_diagnostics(scene, o.quiet);
