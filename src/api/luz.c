@@ -639,14 +639,11 @@ luz_transform luz_transform_rotate(luz_vec3 deg)
 
 luz_transform luz_transform_then(luz_transform a, luz_transform b)
 {
-    int ok1, ok2;
-    lz_xform xa = to_xform(a, &ok1), xb = to_xform(b, &ok2);
+    /* Only the forward maps are composed, so a singular a or b is fine here;
+       luz_scene_transform_object refuses a singular result. */
+    int ok;
+    lz_xform xa = to_xform(a, &ok), xb = to_xform(b, &ok);
     lz_xform c = lz_xform_then(&xa, &xb);
-    if (!ok1 || !ok2) { /* singular: compose the forward maps only */
-        lz_xform z;
-        memset(&z, 0, sizeof z);
-        (void)z;
-    }
     return from_xform(&c);
 }
 

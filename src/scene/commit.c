@@ -24,7 +24,6 @@ int lz_scene_commit(lz_scene *s, int threads)
     if (s->committed)
         return 1;
     lz_texture *deftex = NULL;
-    lz_interior *defint = NULL;
     for (size_t i = 0; i < s->nobjects; i++) {
         lz_object *o = s->objects[i];
         if (!o->texture) {
@@ -37,7 +36,6 @@ int lz_scene_commit(lz_scene *s, int threads)
             if (!(o->interior = lz_scene_new_interior(s)))
                 return 0;
         }
-        (void)defint;
         o->texture->opaque = texture_opaque(o->texture);
         if (o->texture->opaque)
             o->flags |= LZ_OBJ_OPAQUE;
