@@ -595,6 +595,7 @@ luz_status lz_api_add_loaded_mesh(luz_scene *sc, lz_mesh *src, int material, int
 static lz_xform to_xform(luz_transform t, int *ok)
 {
     lz_xform x;
+    memset(&x, 0, sizeof x); /* a singular matrix leaves no inverse */
     *ok = lz_xform_matrix(t.m, &x);
     return x;
 }
