@@ -90,164 +90,226 @@ double lz_fn_eval(const lz_fn *f, double x, double y, double z)
     return eval_at(f, v, 0);
 }
 
-static double g_at(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double s)
+/* sign * (f(P + tD) - threshold): POV-Ray's Float_Function with its Inv3 sign. */
+static double g_at(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double t, double sign)
 {
-    lz_vec3 p = v3_madd(P, D, s);
-    return lz_fn_eval(iso->fn, p.x, p.y, p.z) - iso->threshold;
+    lz_vec3 p = v3_madd(P, D, t);
+    return sign * (lz_fn_eval(iso->fn, p.x, p.y, p.z) - iso->threshold);
 }
 
-/* The zero between a and b where g changes sign (fa != 0 on a's side): regula falsi
- * (Illinois) to full precision. */
-static double refine(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double a, double b, double fa,
-                     double fb)
+/*
+ * POV-Ray's recursive subdivision (Function_Find_Root_R): an interval of
+ * parameter length w with end values f1, f2 and slope bound dt = G |D| w is
+ * halved, near half first, while f1 + f2 < dt (so a zero is possible; note
+ * the test is on the signed values, not |f1| + |f2|).  Once w < accuracy it
+ * stops: the root is the interval's FAR end if f is negative there, else
+ * there is none in this interval.  The root is thus only located to within
+ * `accuracy`, and always on the inside of the surface.
+ */
+static int subdivide(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double sign, double t1,
+                     double f1, double t2, double f2, double dt, double w, double *root)
 {
-    int side = 0;
-    for (int it = 0; it < 60 && b - a > 1e-14 * (fabs(a) + 1.0); it++) {
-        double m = (a * fb - b * fa) / (fb - fa);
-        if (!(m > a && m < b))
-            m = 0.5 * (a + b);
-        double fm = g_at(iso, P, D, m);
-        if (fm == 0.0)
-            return m;
-        if ((fm < 0.0) == (fa < 0.0)) {
-            a = m;
-            fa = fm;
-            if (side == -1)
-                fb *= 0.5;
-            side = -1;
-        } else {
-            b = m;
-            fb = fm;
-            if (side == 1)
-                fa *= 0.5;
-            side = 1;
+    if (w < iso->accuracy) {
+        if (f2 < 0.0) {
+            *root = t2;
+            return 1;
         }
+        return 0;
     }
-    return (a * fb - b * fa) / (fb - fa);
+    if (!(f1 + f2 - dt < 0.0))
+        return 0;
+    w *= 0.5;
+    dt *= 0.5;
+    double tm = t1 + w, fm = g_at(iso, P, D, tm, sign);
+    return subdivide(iso, P, D, sign, t1, f1, tm, fm, dt, w, root) ||
+           subdivide(iso, P, D, sign, tm, fm, t2, f2, dt, w, root);
 }
 
-/* Nearest zero in [a, b] (fa, fb the end values), or NAN. */
-static double search(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double a, double b, double fa,
-                     double fb, int depth)
+/*
+ * POV-Ray's Function_Find_Root without its per-thread cache: one root in
+ * [a, b] or none.  Open surfaces flip the sign when the start is inside, so
+ * a ray starting inside looks for the way out.  *sign is updated as POV's
+ * Inv3 is.
+ */
+static int find_root(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double a, double b,
+                     double *sign, double *root)
 {
-    if (fabs(fa) + fabs(fb) > iso->max_gradient * (b - a))
-        return NAN; /* |g| cannot reach 0 inside with slope at most max_gradient */
-    if (fa == 0.0)
-        return a;
-    if (b - a <= iso->accuracy || depth > 60) {
-        if ((fa < 0.0) != (fb < 0.0))
-            return refine(iso, P, D, a, b, fa, fb);
-        /* No sign change over less than `accuracy`: look inside once more (a feature thinner
-         * than the interval); a mere approach to the surface (a ray leaving it, or grazing)
-         * has no zero and must not count. */
-        for (int k = 1; k < 4; k++) {
-            double m = a + (b - a) * k / 4.0, fm = g_at(iso, P, D, m);
-            if ((fm < 0.0) != (fa < 0.0) || fm == 0.0)
-                return fm == 0.0 ? m : refine(iso, P, D, a, m, fa, fm);
-        }
-        return NAN;
+    double f1 = g_at(iso, P, D, a, *sign);
+    if (iso->open && f1 < 0.0) {
+        *sign = -*sign;
+        f1 = -f1;
     }
-    double m = 0.5 * (a + b), fm = g_at(iso, P, D, m);
-    double t = search(iso, P, D, a, m, fa, fm, depth + 1);
-    if (t == t)
-        return t;
-    return search(iso, P, D, m, b, fm, fb, depth + 1);
+    double f2 = g_at(iso, P, D, b, *sign);
+    double w = b - a;
+    return subdivide(iso, P, D, *sign, a, f1, b, f2, iso->max_gradient * v3_len(D) * w, w,
+                     root);
 }
 
 int lz_iso_search(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double a, double b, double *out,
                   int max)
 {
-    int n = 0;
-    double fa = g_at(iso, P, D, a), fb = g_at(iso, P, D, b);
-    while (n < max && a < b) {
-        double t = search(iso, P, D, a, b, fa, fb, 0);
-        if (t != t)
-            break;
-        out[n++] = t;
-        /* go on beyond this zero, past the region of width accuracy around it */
-        a = t + iso->accuracy;
-        if (a >= b)
-            break;
-        fa = g_at(iso, P, D, a);
-        /* skip the rest of a touching contact: need a sign flip back before the next zero */
-    }
-    return n;
+    double sign = 1.0;
+    if (max < 1 || !(a < b))
+        return 0;
+    return find_root(iso, P, D, a, b, &sign, out);
 }
 
-/* Container segment [s0, s1] of the unit ray P + sD; 0 if missed. */
-static int container_segment(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double *s0, double *s1)
+/*
+ * Container segment of P + tD (object space, D not normalised, t the world
+ * parameter), as POV-Ray's IsoSurface::All_Intersections gets it.  Sphere:
+ * Sphere::Intersect on the normalised direction (a miss when the origin is
+ * outside and the centre behind, or the half chord squared <= EPSILON).
+ * Box: Box::Intersect's slab test from t = 0 with its face choice (box.c);
+ * side = the box face + 1, 0 for the sphere.
+ */
+static int container_segment(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double *t0, double *t1,
+                             int *side0, int *side1)
 {
+    *side0 = *side1 = 0;
     if (iso->container == 1) {
-        lz_vec3 oc = v3_sub(P, iso->centre);
-        double b = v3_dot(oc, D), c = v3_dot(oc, oc) - iso->radius * iso->radius;
-        double disc = b * b - c;
-        if (disc < 0.0)
+        double len = v3_len(D);
+        lz_vec3 Dn = v3_scale(D, 1.0 / len);
+        lz_vec3 oc = v3_sub(iso->centre, P);
+        double oc2 = v3_dot(oc, oc), tca = v3_dot(oc, Dn), r2 = iso->radius * iso->radius;
+        if (oc2 >= r2 && tca < LZ_EPSILON)
             return 0;
-        double q = sqrt(disc);
-        *s0 = -b - q;
-        *s1 = -b + q;
+        double h2 = r2 - oc2 + tca * tca;
+        if (!(h2 > LZ_EPSILON))
+            return 0;
+        double h = sqrt(h2);
+        *t0 = (tca - h) / len;
+        *t1 = (tca + h) / len;
         return 1;
     }
-    double lo = -HUGE_VAL, hi = HUGE_VAL;
-    const double o[3] = { P.x, P.y, P.z }, d[3] = { D.x, D.y, D.z };
-    const double bl[3] = { iso->lo.x, iso->lo.y, iso->lo.z },
-                 bh[3] = { iso->hi.x, iso->hi.y, iso->hi.z };
-    for (int i = 0; i < 3; i++) {
-        if (fabs(d[i]) < 1e-15) {
-            if (o[i] < bl[i] || o[i] > bh[i])
+    static const int lo_s[3] = { LZ_BOX_X0, LZ_BOX_Y0, LZ_BOX_Z0 };
+    static const int hi_s[3] = { LZ_BOX_X1, LZ_BOX_Y1, LZ_BOX_Z1 };
+    const double p[3] = { P.x, P.y, P.z }, d[3] = { D.x, D.y, D.z };
+    const double lo[3] = { iso->lo.x, iso->lo.y, iso->lo.z },
+                 hi[3] = { iso->hi.x, iso->hi.y, iso->hi.z };
+    double tmin = 0.0, tmax = LZ_BOUND_HUGE;
+    int smin = LZ_BOX_X0, smax = LZ_BOX_X0;
+    for (int a = 0; a < 3; a++) {
+        double near_c, far_c, dabs;
+        int near_s, far_s;
+        if (d[a] < -LZ_EPSILON) {
+            near_c = hi[a], far_c = lo[a], near_s = hi_s[a], far_s = lo_s[a], dabs = -d[a];
+        } else if (d[a] > LZ_EPSILON) {
+            near_c = lo[a], far_c = hi[a], near_s = lo_s[a], far_s = hi_s[a], dabs = d[a];
+        } else {
+            if (p[a] < lo[a] || p[a] > hi[a])
                 return 0;
             continue;
         }
-        double t1 = (bl[i] - o[i]) / d[i], t2 = (bh[i] - o[i]) / d[i];
-        if (t1 > t2) {
-            double tt = t1;
-            t1 = t2;
-            t2 = tt;
+        double tol = a == 0 ? 0.0 : 1e-6; /* CLOSE_TOLERANCE on y and z only */
+        double t = (far_c - p[a]) / d[a];
+        if (t < tmin)
+            return 0;
+        if (t <= tmax - tol) {
+            smax = far_s;
+            tmax = t;
+        } else if (a > 0 && t <= tmax + tol) {
+            int prev = smax >> 1;
+            if (a == 1 ? dabs > fabs(d[0]) : prev < 2 && dabs > fabs(d[prev]))
+                smax = far_s;
         }
-        if (t1 > lo)
-            lo = t1;
-        if (t2 < hi)
-            hi = t2;
+        t = (near_c - p[a]) / d[a];
+        if (t >= tmin + tol) {
+            if (t > tmax)
+                return 0;
+            smin = near_s;
+            tmin = t;
+        } else if (a > 0 && t >= tmin - tol) {
+            int prev = smin >> 1;
+            if (a == 1 ? dabs > fabs(d[0]) : prev < 2 && dabs > fabs(d[prev]))
+                smin = near_s;
+        }
     }
-    if (lo > hi)
+    if (tmax < LZ_DEPTH_TOL)
         return 0;
-    *s0 = lo;
-    *s1 = hi;
+    *t0 = tmin;
+    *t1 = tmax;
+    *side0 = smin + 1;
+    *side1 = smax + 1;
     return 1;
 }
 
+/* The object-space value f - threshold at P + tD. */
+static double f_at(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double t)
+{
+    return g_at(iso, P, D, t, 1.0);
+}
+
+/*
+ * POV-Ray's IsoSurface::All_Intersections with max_trace 1 (all that luz
+ * parses): the container segment [t0, t1] (t0 clamped to 0); without `open`,
+ * a ray entering the container (t0 > accuracy) where f < 0 hits the
+ * container there and nothing else; a ray starting in the container (t0 <=
+ * accuracy) starts its search at 5 accuracy, with the sign flipped if the
+ * function is inside there (it then looks for the way out), and hits the
+ * container's far side if f < 0 there.  A segment shorter than accuracy has
+ * no hit at all.  Then one root is searched (find_root), from 5 accuracy if
+ * the ray starts on the surface.  Parts: LZ_ISO_SURFACE (0) for roots,
+ * LZ_ISO_CONTAINER + side for container hits.  POV's per-thread cache of the
+ * last failed search (a shortcut that can skip roots) is not reproduced.
+ */
 void lz_iso_roots(const lz_object *o, const lz_ray *r, lz_roots *out)
 {
     out->n = 0;
     const lz_iso *iso = o->u.iso.iso;
     if (!iso || !iso->fn)
         return;
-    lz_vec3 P = r->o, D = r->d;
+    double wl = v3_len(r->d);
+    if (!(wl > 0.0))
+        return;
+    /* t in world distance (POV-Ray's rays are unit length); roots go out as t / wl */
+    lz_vec3 P = r->o, D = v3_scale(r->d, 1.0 / wl);
     if (o->has_xform) {
         P = lz_obj_point(o, P);
         D = lz_obj_dir(o, D);
     }
-    double len = v3_len(D);
-    if (!(len > 0.0))
+    double t0, t1;
+    int s0, s1;
+    if (!container_segment(iso, P, D, &t0, &t1, &s0, &s1))
         return;
-    D = v3_scale(D, 1.0 / len);
-    double s0, s1;
-    if (!container_segment(iso, P, D, &s0, &s1) || s1 <= 0.0)
-        return;
-    double tol = iso->accuracy; /* depth tolerance: a ray leaving the surface ignores it */
-    int entered_inside = 0;
-    if (!iso->open && s0 > tol && g_at(iso, P, D, s0) < 0.0) {
-        lz_roots_push(out, s0 / len, LZ_ISO_CONTAINER); /* the container closes the shape */
-        entered_inside = 1;
+    if (t0 < 0.0)
+        t0 = 0.0;
+    const double acc = iso->accuracy, mg = iso->max_gradient;
+    double sign = 1.0;
+    int searched = 0; /* max_trace 1: the container hit on entry uses up the trace */
+    if (!iso->open) {
+        double f0 = f_at(iso, P, D, t0);
+        if (t0 > acc) {
+            if (f0 < 0.0) {
+                lz_roots_push(out, t0 / wl, LZ_ISO_CONTAINER + s0);
+                searched = 1;
+                sign = -1.0;
+            }
+        } else {
+            if (f0 < mg * acc * 4.0) {
+                t0 = acc * 5.0;
+                if (f_at(iso, P, D, t0) < 0.0)
+                    sign = -1.0;
+            }
+            if (f_at(iso, P, D, t1) < 0.0)
+                lz_roots_push(out, t1 / wl, LZ_ISO_CONTAINER + s1);
+        }
     }
-    double a = s0 > tol ? s0 : tol;
-    double z[3];
-    int n = a < s1 ? lz_iso_search(iso, P, D, a, s1, z, 3 - entered_inside) : 0;
-    for (int i = 0; i < n && out->n < 3; i++)
-        if (z[i] / len < LZ_MAX_DISTANCE)
-            lz_roots_push(out, z[i] / len, LZ_ISO_SURFACE);
-    if (!iso->open && s1 > tol && out->n < 4 && g_at(iso, P, D, s1) < 0.0)
-        lz_roots_push(out, s1 / len, LZ_ISO_CONTAINER);
+    if (t1 > LZ_BOUND_HUGE)
+        t1 = LZ_BOUND_HUGE;
+    if (t0 > t1)
+        t0 = t1;
+    if (t1 - t0 < acc) {
+        out->n = out->n > 0 ? out->n - 1 : 0; /* POV pops the one hit it pushed */
+        return;
+    }
+    if (t0 < acc && sign == 1.0 && fabs(f_at(iso, P, D, t0)) < mg * acc * 4.0) {
+        t0 = acc * 5.0; /* the ray starts on the surface: step off it */
+        if (f_at(iso, P, D, t0) < 0.0)
+            sign = -1.0;
+    }
+    double root;
+    if (!searched && find_root(iso, P, D, t0, t1, &sign, &root))
+        lz_roots_push(out, root / wl, LZ_ISO_SURFACE);
 }
 
 lz_vec3 lz_iso_normal(const lz_object *o, int part, lz_vec3 p)
@@ -256,38 +318,33 @@ lz_vec3 lz_iso_normal(const lz_object *o, int part, lz_vec3 p)
     if (o->has_xform)
         p = lz_obj_point(o, p);
     lz_vec3 n;
-    if (part == LZ_ISO_CONTAINER) {
-        if (iso->container == 1) {
-            n = v3_sub(p, iso->centre);
-        } else {
-            /* the box face the point lies on: the nearest one */
-            double best = HUGE_VAL;
-            n = v3(0, 1, 0);
-            const double c[3] = { p.x, p.y, p.z };
-            const double lo[3] = { iso->lo.x, iso->lo.y, iso->lo.z },
-                         hi[3] = { iso->hi.x, iso->hi.y, iso->hi.z };
-            for (int i = 0; i < 3; i++) {
-                double dl = fabs(c[i] - lo[i]), dh = fabs(c[i] - hi[i]);
-                if (dl < best) {
-                    best = dl;
-                    n = v3(i == 0 ? -1 : 0, i == 1 ? -1 : 0, i == 2 ? -1 : 0);
-                }
-                if (dh < best) {
-                    best = dh;
-                    n = v3(i == 0 ? 1 : 0, i == 1 ? 1 : 0, i == 2 ? 1 : 0);
-                }
-            }
-        }
-    } else {
-        /* forward differences with the step `accuracy`, as POV-Ray's IsoSurface::Normal */
-        double h = iso->accuracy;
-        const lz_fn *f = iso->fn;
-        double f0 = lz_fn_eval(f, p.x, p.y, p.z);
-        n = v3(lz_fn_eval(f, p.x + h, p.y, p.z) - f0, lz_fn_eval(f, p.x, p.y + h, p.z) - f0,
-               lz_fn_eval(f, p.x, p.y, p.z + h) - f0);
-        if (!(v3_dot(n, n) > 0.0))
-            n = v3(0, 1, 0);
+    if (part > LZ_ISO_CONTAINER) {
+        /* a box container face (Box::Intersect's side) */
+        int face = part - LZ_ISO_CONTAINER - 1;
+        double s = (face & 1) ? 1.0 : -1.0;
+        n = v3(0, 0, 0);
+        if (face >> 1 == 0)
+            n.x = s;
+        else if (face >> 1 == 1)
+            n.y = s;
+        else
+            n.z = s;
+        return lz_obj_normal_to_world(o, n);
     }
+    if (iso->container == 1) {
+        /* IsoSurface::Normal: a point on the container sphere takes its normal */
+        n = v3_sub(p, iso->centre);
+        if (fabs(v3_len(n) - iso->radius) < LZ_EPSILON)
+            return lz_obj_normal_to_world(o, n);
+    }
+    /* forward differences with the step `accuracy`, as POV-Ray's IsoSurface::Normal */
+    double h = iso->accuracy;
+    const lz_fn *f = iso->fn;
+    double f0 = lz_fn_eval(f, p.x, p.y, p.z);
+    n = v3(lz_fn_eval(f, p.x + h, p.y, p.z) - f0, lz_fn_eval(f, p.x, p.y + h, p.z) - f0,
+           lz_fn_eval(f, p.x, p.y, p.z + h) - f0);
+    if (n.x == 0.0 && n.y == 0.0 && n.z == 0.0)
+        n = v3(1, 0, 0);
     return lz_obj_normal_to_world(o, n);
 }
 
@@ -304,7 +361,7 @@ int lz_iso_inside(const lz_object *o, lz_vec3 p)
         in = p.x >= iso->lo.x && p.x <= iso->hi.x && p.y >= iso->lo.y && p.y <= iso->hi.y &&
              p.z >= iso->lo.z && p.z <= iso->hi.z;
     }
-    in = in && lz_fn_eval(iso->fn, p.x, p.y, p.z) < iso->threshold;
+    in = in && !(lz_fn_eval(iso->fn, p.x, p.y, p.z) - iso->threshold > 0.0);
     return (o->flags & LZ_OBJ_INVERSE) ? !in : in;
 }
 

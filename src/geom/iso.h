@@ -11,15 +11,18 @@
  * mod, div, min, max (any count), select (3 or 4 arguments)) and calls of
  * declared functions.
  *
- * The surface is where f = threshold; inside is f < threshold (and inside
- * the container).  The ray search over the container segment uses the
- * Lipschitz bound max_gradient G: an interval [a, b] with end values fa, fb
- * (relative to the threshold) can hold a zero only if |fa| + |fb| <= G (b - a),
- * so intervals that cannot are skipped and the others halved, nearest half
- * first, down to `accuracy`; with an honest G no surface, however thin, is
- * missed.  Without `open` the container's own surface closes the shape
- * where the function is inside.  Normals: the gradient by forward
- * differences with the step `accuracy` (POV-Ray's IsoSurface::Normal).
+ * The surface is where f = threshold; inside is f <= threshold (and inside
+ * the container).  The ray search is POV-Ray 3.7's (IsoSurface::All_Intersections
+ * and Function_Find_Root_R, max_trace 1): one root per ray.  The container
+ * segment [a, b] with end values f1, f2 (relative to the threshold, sign
+ * flipped when the search starts inside) is halved, near half first, while
+ * f1 + f2 < G |D| (b - a) (G = max_gradient); an interval shorter than
+ * `accuracy` holds the root at its far end if f < 0 there.  Roots are thus
+ * located only to within `accuracy`, on the inside of the surface, and a
+ * feature thinner than `accuracy` can be stepped over.  Without `open` the
+ * container's own surface closes the shape where the function is inside.
+ * Normals: the gradient by forward differences with the step `accuracy`
+ * (POV-Ray's IsoSurface::Normal); box container faces take the face normal.
  */
 #ifndef LZ_GEOM_ISO_H
 #define LZ_GEOM_ISO_H
@@ -73,9 +76,10 @@ int lz_iso_inside(const lz_object *o, lz_vec3 p_world);
 lz_bbox lz_iso_bounds(const lz_object *o);
 
 /*
- * Zeros of g(s) = f(P + sD) - threshold on [a, b] for unit D in object
- * space, nearest first, at most max; the search described above.  Exposed
- * for the unit tests.
+ * The root of g(t) = f(P + tD) - threshold in [a, b] (object space, D of
+ * any length), at most one: the subdivision described above with the
+ * sign +1.  Returns 1 and *out, or 0 (also when max < 1).  Exposed for the
+ * unit tests.
  */
 int lz_iso_search(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double a, double b, double *out,
                   int max);

@@ -844,28 +844,35 @@ TEST(chapter_isosurface_sphere)
     ray.d = v3(0, 0, 1);
     lz_hit h;
     CHECK_EQ(lz_geom_intersect(o, &ray, 1e-6, HUGE_VAL, &h), 1);
-    CHECK_NEAR(h.t, 4.0, 1e-9); /* the unit sphere around z = 5 */
+    /* the unit sphere around z = 5, located as POV-Ray does: the container segment [3, 7]
+     * is halved to width 4 / 2^16 < accuracy and the root is the far end of the first
+     * such interval where f < 0 (f(4) = 0 exactly is not inside): 3 + 16385 * 4 / 2^16 */
+    CHECK_NEAR(h.t, 3.0 + 16385.0 * 4.0 / 65536.0, 1e-12);
     lz_vec3 ng, ns;
     lz_geom_normal(&h, &ray, &ng, &ns);
     CHECK_NEAR(ng.z, -1, 1e-3); /* forward differences over `accuracy` */
     lz_crossing c[4];
-    CHECK_EQ(lz_geom_crossings(o, &ray, 1e-6, HUGE_VAL, c, 4), 2);
-    CHECK_NEAR(c[1].hit.t, 6.0, 1e-9);
+    /* POV-Ray (max_trace 1) keeps one root per ray: the exit at 6 is not reported */
+    CHECK_EQ(lz_geom_crossings(o, &ray, 1e-6, HUGE_VAL, c, 4), 1);
     CHECK_EQ(lz_geom_inside(o, v3(0, 0.5, 5)), 1);
     CHECK_EQ(lz_geom_inside(o, v3(0, 1.5, 5)), 0);
-    /* a ray from the sphere's centre finds the surface once, at 1 */
+    /* a ray from the sphere's centre starts inside the container where f < 0: the search
+     * starts at 5 accuracy with the sign flipped, over [5e-4, 2] halved 15 times; the
+     * first far end outside the sphere is 5e-4 + 16380 * 1.9995 / 2^15 */
     ray.o = v3(0, 0, 5);
     ray.d = v3(1, 0, 0);
     CHECK_EQ(lz_geom_intersect(o, &ray, 1e-6, HUGE_VAL, &h), 1);
-    CHECK_NEAR(h.t, 1.0, 1e-9);
+    CHECK_NEAR(h.t, 5e-4 + 16380.0 * 1.9995 / 32768.0, 1e-12);
     pt_free(&r);
 }
 
 TEST(chapter_isosurface_thin_and_closed)
 {
-    /* A shell 0.004 thick (|r - 0.8| < 0.002) with accuracy 0.01: the Lipschitz search
-     * with the honest gradient 1 still finds it; a gradient claimed too small (0.01) lets
-     * the search skip it. */
+    /* A shell 0.004 thick (|r - 0.8| < 0.002, t in [1.198, 1.202] on this ray) with
+     * accuracy 0.001: [0, 4] is halved to width 1/1024 and the first interval end inside
+     * the shell is 1227/1024.  A gradient claimed too small (0.01) lets the search skip
+     * it (1.198 + 1.198 > 0.01 * 4); so does accuracy 0.01, whose interval ends
+     * (multiples of 1/128) step over the shell, as in POV-Ray. */
     lz_iso iso;
     memset(&iso, 0, sizeof iso);
     pt_result r;
@@ -873,12 +880,15 @@ TEST(chapter_isosurface_thin_and_closed)
                  "isosurface { function { S(x, y, z) } }\n");
     PT_OK(&r);
     iso = *iso_of(&r, 0);
-    iso.accuracy = 0.01;
+    iso.accuracy = 0.001;
     iso.max_gradient = 1.0;
     double z[3];
     int n = lz_iso_search(&iso, v3(0, 0, -2), v3(0, 0, 1), 0, 4, z, 3);
-    CHECK(n >= 1);
-    CHECK_NEAR(z[0], 1.2 - 0.002, 1e-9);
+    CHECK_EQ(n, 1);
+    CHECK_NEAR(z[0], 1227.0 / 1024.0, 1e-12);
+    iso.accuracy = 0.01;
+    CHECK_EQ(lz_iso_search(&iso, v3(0, 0, -2), v3(0, 0, 1), 0, 4, z, 3), 0);
+    iso.accuracy = 0.001;
     iso.max_gradient = 0.01;
     CHECK_EQ(lz_iso_search(&iso, v3(0, 0, -2), v3(0, 0, 1), 0, 4, z, 3), 0);
     pt_free(&r);
