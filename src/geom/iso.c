@@ -240,15 +240,14 @@ static double f_at(const lz_iso *iso, lz_vec3 P, lz_vec3 D, double t)
 }
 
 /*
- * POV-Ray's IsoSurface::All_Intersections with max_trace 1 (all that luz
- * parses): the container segment [t0, t1] (t0 clamped to 0); without `open`,
+ * POV-Ray's IsoSurface::All_Intersections: the container segment [t0, t1] (t0 clamped to 0); without `open`,
  * a ray entering the container (t0 > accuracy) where f < 0 hits the
  * container there and nothing else; a ray starting in the container (t0 <=
  * accuracy) starts its search at 5 accuracy, with the sign flipped if the
  * function is inside there (it then looks for the way out), and hits the
  * container's far side if f < 0 there.  A segment shorter than accuracy has
- * no hit at all.  Then one root is searched (find_root), from 5 accuracy if
- * the ray starts on the surface.  Parts: LZ_ISO_SURFACE (0) for roots,
+ * no hit at all.  Then up to max_trace roots are searched (find_root), from
+ * 5 accuracy if the ray starts on the surface.  Parts: LZ_ISO_SURFACE (0) for roots,
  * LZ_ISO_CONTAINER + side for container hits.  POV's per-thread cache of the
  * last failed search (a shortcut that can skip roots) is not reproduced.
  */
@@ -275,7 +274,7 @@ void lz_iso_roots(const lz_object *o, const lz_ray *r, lz_roots *out)
         t0 = 0.0;
     const double acc = iso->accuracy, mg = iso->max_gradient;
     double sign = 1.0;
-    int searched = 0; /* max_trace 1: the container hit on entry uses up the trace */
+    int searched = 0; /* the container hit on entry counts as one of the max_trace */
     if (!iso->open) {
         double f0 = f_at(iso, P, D, t0);
         if (t0 > acc) {
@@ -307,9 +306,20 @@ void lz_iso_roots(const lz_object *o, const lz_ray *r, lz_roots *out)
         if (f_at(iso, P, D, t0) < 0.0)
             sign = -1.0;
     }
-    double root;
-    if (!searched && find_root(iso, P, D, t0, t1, &sign, &root))
-        lz_roots_push(out, root / wl, LZ_ISO_SURFACE);
+    /* max_trace searches, each from 5 accuracy beyond the last root with the sign flipped
+     * (the next one is the way back out); luz's root list holds 4 */
+    int max_trace = iso->max_trace > 0 ? iso->max_trace : 1;
+    for (int itrace = searched; itrace < max_trace; itrace++) {
+        double root;
+        if (!find_root(iso, P, D, t0, t1, &sign, &root))
+            break;
+        if (out->n < 4)
+            lz_roots_push(out, root / wl, LZ_ISO_SURFACE);
+        t0 = root + acc * 5.0;
+        if (t1 - t0 < acc)
+            break;
+        sign = -sign;
+    }
 }
 
 lz_vec3 lz_iso_normal(const lz_object *o, int part, lz_vec3 p)

@@ -13,7 +13,7 @@
  *
  * The surface is where f = threshold; inside is f <= threshold (and inside
  * the container).  The ray search is POV-Ray 3.7's (IsoSurface::All_Intersections
- * and Function_Find_Root_R, max_trace 1): one root per ray.  The container
+ * and Function_Find_Root_R): max_trace roots per ray, by default one.  The container
  * segment [a, b] with end values f1, f2 (relative to the threshold, sign
  * flipped when the search starts inside) is halved, near half first, while
  * f1 + f2 < G |D| (b - a) (G = max_gradient); an interval shorter than
@@ -66,6 +66,7 @@ typedef struct lz_iso {
     double radius;
     double threshold, accuracy, max_gradient;
     int open;
+    int max_trace;   /* roots searched per ray (POV-Ray's max_trace; 0 means 1) */
 } lz_iso;
 
 enum { LZ_ISO_SURFACE = 0, LZ_ISO_CONTAINER = 1 };

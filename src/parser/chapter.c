@@ -599,6 +599,7 @@ lz_pov_obj *lz_pov_chapter_parse_isosurface(lz_pov *P, const lz_pov_tok *kw)
     iso->hi = v3(1, 1, 1);
     iso->accuracy = 0.001;
     iso->max_gradient = 1.1;
+    iso->max_trace = 1;
     ob->o.shape = LZ_SHAPE_ISOSURFACE;
     ob->o.u.iso.iso = iso;
     for (;;) {
@@ -633,14 +634,23 @@ lz_pov_obj *lz_pov_chapter_parse_isosurface(lz_pov *P, const lz_pov_tok *kw)
         } else if (t.type == TK_KW && t.kw == KW_open) {
             lz_pov_next(P);
             iso->open = 1;
-        } else if (tok_is(&t, "evaluate") || tok_is(&t, "max_trace")) {
-            lz_pov_next(P); /* POV-Ray's adaptive-gradient and root-count hints: not used */
+        } else if (tok_is(&t, "evaluate")) {
+            lz_pov_next(P); /* POV-Ray's adaptive-gradient hint: not used */
             lz_pov_warn_at(P, &t, LUZ_SEVERITY_WARNING, "'%.*s' is ignored by luz", t.len, t.s);
             lz_pov_float(P);
             while (lz_pov_accept(P, ','))
                 lz_pov_float(P);
+        } else if (tok_is(&t, "max_trace")) {
+            lz_pov_next(P);
+            lz_pov_tok at = *lz_pov_peek(P);
+            double m = lz_pov_float(P);
+            iso->max_trace = m < 1.0 ? 1 : m > 10.0 ? 10 : (int)m;
+            if (m > 4.0)
+                lz_pov_warn_at(P, &at, LUZ_SEVERITY_WARNING,
+                               "luz keeps at most 4 isosurface roots per ray");
         } else if (tok_is(&t, "all_intersections")) {
             lz_pov_next(P);
+            iso->max_trace = 10; /* POV-Ray's ISOSURFACE_MAXTRACE */
         } else {
             break;
         }

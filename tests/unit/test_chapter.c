@@ -866,6 +866,28 @@ TEST(chapter_isosurface_sphere)
     pt_free(&r);
 }
 
+TEST(chapter_isosurface_max_trace)
+{
+    /* max_trace 2: after the entry root r1 = 3 + 16385 * 4 / 2^16 the search goes on from
+     * r1 + 5 accuracy to 7 with the sign flipped, halved 15 times (width (7 - t0) / 2^15),
+     * and reports the first interval end outside the sphere: t0 + 21844 (7 - t0) / 2^15. */
+    pt_result r;
+    pt_parse(&r, "isosurface { function { sqrt(x*x + y*y + z*z) - 1 }\n"
+                 "  contained_by { box { -2, 2 } } accuracy 0.0001 max_gradient 1.01\n"
+                 "  max_trace 2 translate <0, 0, 5> }\n");
+    PT_OK(&r);
+    CHECK(lz_scene_commit(r.s, 1));
+    lz_ray ray;
+    ray.o = v3(0, 0, 0);
+    ray.d = v3(0, 0, 1);
+    lz_crossing c[4];
+    CHECK_EQ(lz_geom_crossings(r.s->objects[0], &ray, 1e-6, HUGE_VAL, c, 4), 2);
+    double r1 = 3.0 + 16385.0 * 4.0 / 65536.0, t0 = r1 + 5e-4;
+    CHECK_NEAR(c[0].hit.t, r1, 1e-12);
+    CHECK_NEAR(c[1].hit.t, t0 + 21844.0 * (7.0 - t0) / 32768.0, 1e-12);
+    pt_free(&r);
+}
+
 TEST(chapter_isosurface_thin_and_closed)
 {
     /* A shell 0.004 thick (|r - 0.8| < 0.002, t in [1.198, 1.202] on this ray) with
