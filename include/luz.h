@@ -234,6 +234,38 @@ LUZ_API luz_status luz_scene_add_mesh(luz_scene *scene, const float *vertices,
 LUZ_API luz_status luz_scene_add_mesh_file(luz_scene *scene, const char *path, int material,
                                            int *id);
 
+/* POV-Ray's torus about the y axis: major radius (>= 0), minor radius (> 0). */
+LUZ_API luz_status luz_scene_add_torus(luz_scene *scene, double major, double minor, int material,
+                                       int *id);
+
+/* A scalar function f(x, y, z) for an isosurface; called concurrently from render threads. */
+typedef double (*luz_scalar_fn)(void *user, double x, double y, double z);
+
+typedef enum luz_container {
+    LUZ_CONTAINER_BOX,    /* the default, box { <-1,-1,-1>, <1,1,1> } */
+    LUZ_CONTAINER_SPHERE,
+    LUZ_CONTAINER_COUNT
+} luz_container;
+
+/* POV-Ray's isosurface: the surface f = threshold inside the container. */
+typedef struct luz_isosurface_desc {
+    luz_scalar_fn function;   /* required */
+    void *user;               /* passed to function */
+    luz_container container;
+    luz_vec3 box_lo, box_hi;  /* box container */
+    luz_vec3 centre;          /* sphere container */
+    double radius;
+    double threshold;         /* default 0 */
+    double accuracy;          /* default 0.001: roots are located to this, as POV-Ray's */
+    double max_gradient;      /* default 1.1: must bound |grad f| for no root to be missed */
+    int open;                 /* 1: no container surface */
+    int max_trace;            /* roots a ray may find, 1 (default) to 4 */
+} luz_isosurface_desc;
+
+LUZ_API void luz_isosurface_desc_init(luz_isosurface_desc *desc);
+LUZ_API luz_status luz_scene_add_isosurface(luz_scene *scene, const luz_isosurface_desc *desc,
+                                            int material, int *id);
+
 /* Flags of luz_scene_load_mesh_framed. */
 enum {
     LUZ_MESH_Z_UP = 1u << 0 /* the model is z-up (as San Miguel): turn it (x,y,z) -> (x,z,-y) */

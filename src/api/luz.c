@@ -22,6 +22,7 @@
 #include "scene/scene.h"
 #include "shade/chapter.h"
 #include "geom/chapter.h"
+#include "geom/iso.h"
 #include "trace/aov.h"
 #include "trace/raytree.h"
 #include "trace/trace.h"
@@ -483,6 +484,67 @@ luz_status luz_scene_add_box(luz_scene *sc, luz_vec3 a, luz_vec3 b, int material
     o.u.box.lo = v3_min(V(a), V(b));
     o.u.box.hi = v3_max(V(a), V(b));
     return add_object(sc, &o, material, id, "luz_scene_add_box");
+}
+
+luz_status luz_scene_add_torus(luz_scene *sc, double major, double minor, int material, int *id)
+{
+    if (!(major >= 0) || !(minor > 0) || !isfinite(major) || !isfinite(minor))
+        return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_add_torus: invalid radii");
+    lz_object o;
+    memset(&o, 0, sizeof o);
+    o.shape = LZ_SHAPE_TORUS;
+    o.u.torus.major = major;
+    o.u.torus.minor = minor;
+    return add_object(sc, &o, material, id, "luz_scene_add_torus");
+}
+
+void luz_isosurface_desc_init(luz_isosurface_desc *d)
+{
+    if (!d)
+        return;
+    memset(d, 0, sizeof *d);
+    d->container = LUZ_CONTAINER_BOX;
+    d->box_lo.x = d->box_lo.y = d->box_lo.z = -1;
+    d->box_hi.x = d->box_hi.y = d->box_hi.z = 1;
+    d->radius = 1;
+    d->accuracy = 0.001;
+    d->max_gradient = 1.1;
+    d->max_trace = 1;
+}
+
+luz_status luz_scene_add_isosurface(luz_scene *sc, const luz_isosurface_desc *d, int material,
+                                    int *id)
+{
+    luz_status st = check_building(sc, "luz_scene_add_isosurface");
+    if (st)
+        return st;
+    if (!d || !d->function || (int)d->container < 0 || d->container >= LUZ_CONTAINER_COUNT ||
+        !finite3(d->box_lo) || !finite3(d->box_hi) || !finite3(d->centre) ||
+        !(d->radius > 0) || !(d->accuracy > 0) || !(d->max_gradient > 0) ||
+        !isfinite(d->threshold) || d->max_trace < 1 || d->max_trace > 4)
+        return fail(sc, LUZ_ERR_INVALID_ARG, "luz_scene_add_isosurface: invalid description");
+    lz_fn *fn = lz_scene_alloc(sc->s, sizeof *fn);
+    lz_iso *iso = lz_scene_alloc(sc->s, sizeof *iso);
+    if (!fn || !iso)
+        return LUZ_ERR_NOMEM;
+    fn->callback = d->function;
+    fn->user = d->user;
+    iso->fn = fn;
+    iso->container = d->container == LUZ_CONTAINER_SPHERE;
+    iso->lo = v3_min(V(d->box_lo), V(d->box_hi));
+    iso->hi = v3_max(V(d->box_lo), V(d->box_hi));
+    iso->centre = V(d->centre);
+    iso->radius = d->radius;
+    iso->threshold = d->threshold;
+    iso->accuracy = d->accuracy;
+    iso->max_gradient = d->max_gradient;
+    iso->open = d->open;
+    iso->max_trace = d->max_trace;
+    lz_object o;
+    memset(&o, 0, sizeof o);
+    o.shape = LZ_SHAPE_ISOSURFACE;
+    o.u.iso.iso = iso;
+    return add_object(sc, &o, material, id, "luz_scene_add_isosurface");
 }
 
 luz_status luz_scene_add_triangle(luz_scene *sc, luz_vec3 p1, luz_vec3 p2, luz_vec3 p3,

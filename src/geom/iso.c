@@ -86,6 +86,8 @@ static double eval_at(const lz_fn *f, const double v[3], int depth)
 
 double lz_fn_eval(const lz_fn *f, double x, double y, double z)
 {
+    if (f->callback)
+        return f->callback(f->user, x, y, z);
     const double v[3] = { x, y, z };
     return eval_at(f, v, 0);
 }

@@ -53,6 +53,9 @@ typedef struct lz_fn {
     const struct lz_fn **calls;
     int ncalls, capcalls;
     int depth;  /* stack depth the code needs (checked at compile time) */
+    /* A function given by luz.h instead of code: called as callback(user, x, y, z). */
+    double (*callback)(void *user, double x, double y, double z);
+    void *user;
 } lz_fn;
 
 /* f(x, y, z); 0 for code deeper than LZ_FN_STACK (the compiler refuses such code). */

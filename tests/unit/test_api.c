@@ -119,3 +119,49 @@ TEST(api_chapter_models)
     CHECK_EQ(luz_scene_commit(s), LUZ_OK);
     luz_scene_destroy(s);
 }
+
+static double unit_sphere(void *user, double x, double y, double z)
+{
+    ++*(int *)user;
+    return x * x + y * y + z * z - 1.0;
+}
+
+/* torus and isosurface through luz.h: hits where the formulas put them. */
+TEST(api_torus_and_isosurface)
+{
+    luz_scene *s = luz_scene_create();
+    luz_material_desc m;
+    luz_material_desc_init(&m);
+    int mat;
+    luz_scene_add_material(s, &m, &mat);
+    int torus, iso;
+    CHECK_EQ(luz_scene_add_torus(s, 2, 0.5, mat, &torus), LUZ_OK);
+    CHECK_EQ(luz_scene_add_torus(s, 2, 0, mat, NULL), LUZ_ERR_INVALID_ARG);
+    int calls = 0;
+    luz_isosurface_desc d;
+    luz_isosurface_desc_init(&d);
+    d.function = unit_sphere;
+    d.user = &calls;
+    d.container = LUZ_CONTAINER_BOX;
+    d.box_lo = vec(-1.5, -1.5, -1.5); /* object space; the object is moved below */
+    d.box_hi = vec(1.5, 1.5, 1.5);
+    d.max_gradient = 6; /* |grad f| = 2|p| <= 2 sqrt(3) 1.5 in the box: honest */
+    CHECK_EQ(luz_scene_add_isosurface(s, &d, mat, &iso), LUZ_OK);
+    luz_transform t = luz_transform_translate(vec(0, 0, 10));
+    CHECK_EQ(luz_scene_transform_object(s, iso, t), LUZ_OK);
+    d.function = NULL;
+    CHECK_EQ(luz_scene_add_isosurface(s, &d, mat, NULL), LUZ_ERR_INVALID_ARG);
+    CHECK_EQ(luz_scene_commit(s), LUZ_OK);
+    luz_hit h;
+    /* The torus about y: on the ray (2, 0, z), (sqrt(4 + z^2) - 2)^2 = 0.25 at z = -1.5, t = 3.5. */
+    CHECK_EQ(luz_scene_intersect(s, vec(2, 0, -5), vec(0, 0, 1), &h), LUZ_OK);
+    CHECK(h.hit && h.object == torus);
+    CHECK_NEAR(h.t, 3.5, 1e-9);
+    /* The isosurface: f = |p|^2 - 1 moved to z = 10, aimed at its centre from (5, 0, 0)
+       (clear of the torus): the surface 1 short of the centre, to accuracy 0.001. */
+    CHECK_EQ(luz_scene_intersect(s, vec(5, 0, 0), vec(-5, 0, 10), &h), LUZ_OK);
+    CHECK(h.hit && h.object == iso);
+    CHECK_NEAR(h.t, sqrt(125.0) - 1.0, 0.002);
+    CHECK(calls > 0);
+    luz_scene_destroy(s);
+}
