@@ -253,7 +253,7 @@ LZ_PREVIEW_CPPFLAGS := -DLUZ_HAVE_OSMESA=$(LZ_HAVE_OSMESA) -DLUZ_HAVE_GLFW=$(LZ_
 LZ_PREVIEW_LIBS :=
 ifeq ($(LZ_HAVE_OSMESA),1)
 LZ_PREVIEW_CPPFLAGS += $(shell $(PKG_CONFIG) --cflags osmesa)
-LZ_PREVIEW_LIBS += $(shell $(PKG_CONFIG) --libs osmesa)
+LZ_PREVIEW_LIBS += -ldl # libOSMesa itself is opened at run time (osmesa.c)
 endif
 ifeq ($(LZ_HAVE_GLFW),1)
 LZ_PREVIEW_CPPFLAGS += $(shell $(PKG_CONFIG) --cflags glfw3 gl)

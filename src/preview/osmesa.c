@@ -8,10 +8,16 @@
  * OSMesaGetProcAddress.  OSMesa's buffer is bottom row first; the rows are
  * flipped to luz's top-first order.  Compiled to nothing without OSMesa
  * (none.c then answers).
+ *
+ * libOSMesa is opened with dlopen at the first preview, not linked: it
+ * pulls in libLLVM, whose loading cost every luz process about 50 ms of
+ * start-up (a fifth of a whole bunny render) whether it previewed or not.
  */
 #if LUZ_HAVE_OSMESA
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -19,9 +25,40 @@
 #include "preview/gldraw.h"
 #include "preview/preview.h"
 
+/* The four OSMesa entry points luz uses, resolved once from the library. */
+static struct {
+    OSMesaContext (*create)(GLenum, GLint, GLint, GLint, OSMesaContext);
+    void (*destroy)(OSMesaContext);
+    GLboolean (*make_current)(OSMesaContext, void *, GLenum, GLsizei, GLsizei);
+    OSMESAproc (*get_proc_address)(const char *);
+    int ok;
+} osm;
+static pthread_once_t osm_once = PTHREAD_ONCE_INIT;
+
+/* dlsym's object pointer into a function pointer, as POSIX specifies it. */
+static void sym(void *lib, const char *name, void *fn_ptr)
+{
+    void *p = dlsym(lib, name);
+    memcpy(fn_ptr, &p, sizeof p);
+}
+
+static void load_osmesa(void)
+{
+    void *lib = dlopen("libOSMesa.so.8", RTLD_NOW | RTLD_LOCAL);
+    if (!lib)
+        lib = dlopen("libOSMesa.so", RTLD_NOW | RTLD_LOCAL);
+    if (!lib)
+        return;
+    sym(lib, "OSMesaCreateContextExt", &osm.create);
+    sym(lib, "OSMesaDestroyContext", &osm.destroy);
+    sym(lib, "OSMesaMakeCurrent", &osm.make_current);
+    sym(lib, "OSMesaGetProcAddress", &osm.get_proc_address);
+    osm.ok = osm.create && osm.destroy && osm.make_current && osm.get_proc_address;
+}
+
 static lz_gl_proc get_proc(const char *name)
 {
-    return (lz_gl_proc)OSMesaGetProcAddress(name);
+    return (lz_gl_proc)osm.get_proc_address(name);
 }
 
 static luz_status fail(char *err, size_t errsize, luz_status st, const char *msg)
@@ -45,18 +82,22 @@ luz_status lz_preview_osmesa_camera(const lz_scene *s, const lz_camera *cam, int
     if (w > 16384 || h > 16384)
         return fail(err, errsize, LUZ_ERR_UNSUPPORTED,
                     "the GL preview is limited to 16384 pixels a side");
-    OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
+    pthread_once(&osm_once, load_osmesa);
+    if (!osm.ok)
+        return fail(err, errsize, LUZ_ERR_UNSUPPORTED,
+                    "the GL preview cannot load libOSMesa (Debian package libosmesa6)");
+    OSMesaContext ctx = osm.create(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!ctx)
         return fail(err, errsize, LUZ_ERR_IO, "OSMesa could not create a GL context");
     float *buf = malloc((size_t)w * (size_t)h * 4 * sizeof *buf);
     if (!buf) {
-        OSMesaDestroyContext(ctx);
+        osm.destroy(ctx);
         return fail(err, errsize, LUZ_ERR_NOMEM, "out of memory for the GL preview");
     }
     luz_status st = LUZ_OK;
     lz_gl gl;
     char msg[256];
-    if (!OSMesaMakeCurrent(ctx, buf, GL_FLOAT, w, h)) {
+    if (!osm.make_current(ctx, buf, GL_FLOAT, w, h)) {
         st = fail(err, errsize, LUZ_ERR_UNSUPPORTED,
                   "OSMesa cannot render into a float buffer of this size");
     } else if (!lz_gl_load(&gl, get_proc, msg, sizeof msg)) {
@@ -76,8 +117,8 @@ luz_status lz_preview_osmesa_camera(const lz_scene *s, const lz_camera *cam, int
             }
         }
     }
-    OSMesaMakeCurrent(NULL, NULL, GL_FLOAT, 0, 0);
-    OSMesaDestroyContext(ctx);
+    osm.make_current(NULL, NULL, GL_FLOAT, 0, 0);
+    osm.destroy(ctx);
     free(buf);
     return st;
 }
