@@ -85,4 +85,11 @@ luz_status lz_write_file_atomic(const char *path, const unsigned char *buf, size
 #define LZ_IMAGE_MAX_DIM 65535
 #define LZ_IMAGE_MAX_PIXELS ((size_t)1 << 26)
 
+/* RFC 1951's length and distance tables and the code-length order (deflate.c). */
+extern const unsigned short lz_deflate_len_base[29];
+extern const unsigned char lz_deflate_len_extra[29];
+extern const unsigned short lz_deflate_dist_base[30];
+extern const unsigned char lz_deflate_dist_extra[30];
+extern const unsigned char lz_deflate_clen_order[19];
+
 #endif

@@ -24,28 +24,34 @@
 #define NICE_MATCH 258
 #define BLOCK_TOKENS (1 << 16)
 
-/* Length codes 257..285: base length and extra bits (RFC 1951 3.2.5). */
-static const unsigned short len_base[29] = {
+/* RFC 1951's tables, shared with inflate.c (declared in codec.h). */
+/* Length codes 257..285: base length and extra bits (3.2.5). */
+const unsigned short lz_deflate_len_base[29] = {
     3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31,
     35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258
 };
-static const unsigned char len_extra[29] = {
+const unsigned char lz_deflate_len_extra[29] = {
     0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2,
     3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0
 };
 /* Distance codes 0..29. */
-static const unsigned short dist_base[30] = {
+const unsigned short lz_deflate_dist_base[30] = {
     1, 2, 3, 4, 5, 7, 9, 13, 17, 25, 33, 49, 65, 97, 129, 193,
     257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577
 };
-static const unsigned char dist_extra[30] = {
+const unsigned char lz_deflate_dist_extra[30] = {
     0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6,
     7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13
 };
 /* Order in which code-length code lengths are sent (3.2.7). */
-static const unsigned char clen_order[19] = {
+const unsigned char lz_deflate_clen_order[19] = {
     16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15
 };
+#define len_base lz_deflate_len_base
+#define len_extra lz_deflate_len_extra
+#define dist_base lz_deflate_dist_base
+#define dist_extra lz_deflate_dist_extra
+#define clen_order lz_deflate_clen_order
 
 typedef struct bitwriter {
     lz_bytes *out;

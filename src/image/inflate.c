@@ -96,22 +96,11 @@ static int build(huffman *h, const unsigned char *lens, int n)
     return left;
 }
 
-static const unsigned short len_base[29] = {
-    3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 15, 17, 19, 23, 27, 31,
-    35, 43, 51, 59, 67, 83, 99, 115, 131, 163, 195, 227, 258
-};
-static const unsigned char len_extra[29] = {
-    0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2,
-    3, 3, 3, 3, 4, 4, 4, 4, 5, 5, 5, 5, 0
-};
-static const unsigned short dist_base[30] = {
-    1, 2, 3, 4, 5, 7, 9, 13, 17, 25, 33, 49, 65, 97, 129, 193,
-    257, 385, 513, 769, 1025, 1537, 2049, 3073, 4097, 6145, 8193, 12289, 16385, 24577
-};
-static const unsigned char dist_extra[30] = {
-    0, 0, 0, 0, 1, 1, 2, 2, 3, 3, 4, 4, 5, 5, 6, 6,
-    7, 7, 8, 8, 9, 9, 10, 10, 11, 11, 12, 12, 13, 13
-};
+/* RFC 1951's tables live in deflate.c (codec.h). */
+#define len_base lz_deflate_len_base
+#define len_extra lz_deflate_len_extra
+#define dist_base lz_deflate_dist_base
+#define dist_extra lz_deflate_dist_extra
 
 static int put_byte(inflater *s, unsigned char c)
 {
@@ -217,9 +206,7 @@ static int fixed(inflater *s)
 
 static int dynamic(inflater *s)
 {
-    static const unsigned char order[19] = {
-        16, 17, 18, 0, 8, 7, 9, 6, 10, 5, 11, 4, 12, 3, 13, 2, 14, 1, 15
-    };
+    const unsigned char *order = lz_deflate_clen_order;
     unsigned char lens[286 + 30];
     huffman lc, dc;
     uint32_t v;

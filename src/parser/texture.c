@@ -322,18 +322,27 @@ static int finish_item(lz_pov *P, lz_finish *f, const lz_pov_tok *t, int *albedo
     }
 }
 
+/*
+ * The declared value an identifier names, which must be of the given type
+ * ("unknown identifier" or "wrong type: 'X' is not WHAT" otherwise).  The
+ * identifier token is consumed.
+ */
+static const void *declared(lz_pov *P, int type, const char *what)
+{
+    lz_pov_tok id = *lz_pov_next(P);
+    const lz_pov_value *v = lz_pov_ident_lookup(P, &id);
+    if (!v)
+        lz_pov_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
+    if ((int)v->type != type)
+        lz_pov_fatal_at(P, &id, "wrong type: '%.*s' is not %s", id.len, id.s, what);
+    return v->ptr;
+}
+
 void lz_pov_parse_finish_body(lz_pov *P, lz_finish *f)
 {
     const lz_pov_tok *t = lz_pov_peek(P);
     if (t->type == TK_IDENT && !lz_pov_chapter_finish_word(t)) { /* chapter hook: not a chapter word */
-        lz_pov_tok id = *t;
-        lz_pov_next(P);
-        const lz_pov_value *v = lz_pov_ident_lookup(P, &id);
-        if (!v)
-            lz_pov_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
-        if (v->type != PV_FINISH)
-            lz_pov_fatal_at(P, &id, "wrong type: '%.*s' is not a finish", id.len, id.s);
-        *f = *(lz_finish *)v->ptr;
+        *f = *(const lz_finish *)declared(P, PV_FINISH, "a finish");
     }
     int albedo[3] = { 0, 0, 0 };
     lz_pov_tok chapter_at = *lz_pov_peek(P);
@@ -382,14 +391,7 @@ void lz_pov_parse_texture_body(lz_pov *P, lz_texture *tx)
 {
     const lz_pov_tok *t = lz_pov_peek(P);
     if (t->type == TK_IDENT) {
-        lz_pov_tok id = *t;
-        lz_pov_next(P);
-        const lz_pov_value *v = lz_pov_ident_lookup(P, &id);
-        if (!v)
-            lz_pov_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
-        if (v->type != PV_TEXTURE)
-            lz_pov_fatal_at(P, &id, "wrong type: '%.*s' is not a texture", id.len, id.s);
-        *tx = *(lz_texture *)v->ptr;
+        *tx = *(const lz_texture *)declared(P, PV_TEXTURE, "a texture");
     }
     for (;;) {
         lz_pov_tok kw = *lz_pov_next(P);
@@ -426,14 +428,7 @@ void lz_pov_parse_interior_body(lz_pov *P, lz_interior *in)
 {
     const lz_pov_tok *t = lz_pov_peek(P);
     if (t->type == TK_IDENT) {
-        lz_pov_tok id = *t;
-        lz_pov_next(P);
-        const lz_pov_value *v = lz_pov_ident_lookup(P, &id);
-        if (!v)
-            lz_pov_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
-        if (v->type != PV_INTERIOR)
-            lz_pov_fatal_at(P, &id, "wrong type: '%.*s' is not an interior", id.len, id.s);
-        *in = *(lz_interior *)v->ptr;
+        *in = *(const lz_interior *)declared(P, PV_INTERIOR, "an interior");
     }
     for (;;) {
         lz_pov_tok kw = *lz_pov_next(P);
@@ -477,13 +472,7 @@ lz_pov_material *lz_pov_material_block(lz_pov *P)
     lz_pov_material *m = lz_pov_alloc_obj(P, sizeof *m);
     const lz_pov_tok *t = lz_pov_peek(P);
     if (t->type == TK_IDENT) {
-        lz_pov_tok id = *lz_pov_next(P);
-        const lz_pov_value *v = lz_pov_ident_lookup(P, &id);
-        if (!v)
-            lz_pov_fatal_at(P, &id, "unknown identifier '%.*s'", id.len, id.s);
-        if (v->type != PV_MATERIAL)
-            lz_pov_fatal_at(P, &id, "wrong type: '%.*s' is not a material", id.len, id.s);
-        const lz_pov_material *src = v->ptr;
+        const lz_pov_material *src = declared(P, PV_MATERIAL, "a material");
         if (src->tex) {
             m->tex = lz_pov_alloc_obj(P, sizeof *m->tex);
             *m->tex = *src->tex;
