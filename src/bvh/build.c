@@ -158,27 +158,22 @@ static inline void fbox_grow(fbox *b, const float *lo, const float *hi)
 
 static inline void fbox_grow_box(fbox *b, const fbox *o) { fbox_grow(b, o->lo, o->hi); }
 
-/* Half the surface area; 0 for an empty box. */
-static double fbox_area(const fbox *b)
-{
-    double dx = (double)b->hi[0] - b->lo[0];
-    double dy = (double)b->hi[1] - b->lo[1];
-    double dz = (double)b->hi[2] - b->lo[2];
-    if (!(dx >= 0 && dy >= 0 && dz >= 0))
-        return 0.0;
-    return dx * dy + dy * dz + dz * dx;
-}
-
 /* ---- the builder ---- */
 
 typedef struct task {
     uint32_t b, e, depth;
+    uint32_t buf; /* which of the builder's two arrays holds refs [b, e) */
     fbox bounds;  /* of the primitives' boxes */
     fbox cbounds; /* of their centroids (stored doubled: lo + hi) */
 } task;
 
 typedef struct builder {
-    lz_sah_prim *refs;
+    /*
+     * The caller's array and a scratch one of the same size.  A split moves
+     * a node's primitives from its array into the other one (a stable,
+     * branch-free partition), so its children live in the other array.
+     */
+    lz_sah_prim *buf[2];
     uint32_t *idx;
     lz_sah_params p;
     /* Top phase: subtrees at most this large are deferred to the pool. */
@@ -186,23 +181,54 @@ typedef struct builder {
     task *pending;
     uint32_t npending, cap_pending;
     int oom;
-    int threads; /* for binning the top nodes in parallel */
+    int threads; /* for binning and partitioning the top nodes in parallel */
     int in_top;  /* 1 while the calling thread builds the top of the tree */
 } builder;
 
 static inline float cent(const lz_sah_prim *pr, int axis) { return pr->lo[axis] + pr->hi[axis]; }
 
 /* Leaf tests for n primitives; block is 1 or 4 in practice, so avoid the division then. */
-static inline double blocks(uint32_t n, uint32_t block)
+static inline float blocks(uint32_t n, uint32_t block)
 {
     if (block == 4)
-        return (double)((n + 3) >> 2);
+        return (float)((n + 3) >> 2);
     if (block == 1)
-        return (double)n;
-    return (double)((n + block - 1) / block);
+        return (float)n;
+    return (float)((n + block - 1) / block);
 }
 
-/* The bin of a centroid coordinate; the same expression for binning and partitioning. */
+/*
+ * Half the surface area of [lo, hi] with its extents scaled by inv (the
+ * inverse of the node's largest extent, so no product overflows); 0 unless
+ * every extent is >= 0.  The SSE path below does the same float operations
+ * in the same order, so both give the same tree.
+ */
+static inline float area_scaled(const float lo[3], const float hi[3], float inv)
+{
+    float dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
+    if (!(dx >= 0.0f && dy >= 0.0f && dz >= 0.0f))
+        return 0.0f;
+    dx *= inv;
+    dy *= inv;
+    dz *= inv;
+    return dx * dy + dy * dz + dz * dx;
+}
+
+/* The area scale of a node: 1 / its largest extent (1 when that is 0 or not finite). */
+static float area_inv(const fbox *b)
+{
+    float m = 0.0f;
+    for (int k = 0; k < 3; k++) {
+        float d = b->hi[k] - b->lo[k];
+        if (d > m)
+            m = d;
+    }
+    float inv = 1.0f / m;
+    return (m > 0.0f && isfinite(inv) && inv > 0.0f) ? inv : 1.0f;
+}
+
+#if !LZB_SSE
+/* The bin of a centroid coordinate: the portable twin of bins4() below. */
 static inline int bin_of(float c, float cmin, float scale, int nb)
 {
     float f = (c - cmin) * scale;
@@ -212,6 +238,38 @@ static inline int bin_of(float c, float cmin, float scale, int nb)
         return nb - 1;
     return (int)f;
 }
+#else
+typedef struct binq {
+    __m128 cmin, scale, zero, top;
+} binq;
+
+/*
+ * A primitive's doubled centroid (*c) and its bins on the three axes (lane 3
+ * is meaningless): the same bins as bin_of, NaN included (maxps returns its
+ * second operand for a NaN, so a NaN lands in bin 0).  Binning and
+ * partitioning both call this, so they always agree on every primitive.
+ */
+static inline __m128i bins4(const binq *q, __m128 lo, __m128 hi, __m128 *c)
+{
+    *c = _mm_add_ps(lo, hi);
+    __m128 f = _mm_mul_ps(_mm_sub_ps(*c, q->cmin), q->scale);
+    f = _mm_min_ps(_mm_max_ps(f, q->zero), q->top);
+    return _mm_cvttps_epi32(f);
+}
+
+static inline float area4(__m128 lo, __m128 hi, __m128 inv)
+{
+    __m128 d = _mm_sub_ps(hi, lo);
+    if ((_mm_movemask_ps(_mm_cmpge_ps(d, _mm_setzero_ps())) & 7) != 7)
+        return 0.0f;
+    d = _mm_mul_ps(d, inv);
+    /* (dx*dy, dy*dz, dz*dx, -), summed as (p0 + p1) + p2 like area_scaled */
+    __m128 p = _mm_mul_ps(d, _mm_shuffle_ps(d, d, _MM_SHUFFLE(3, 0, 2, 1)));
+    __m128 s = _mm_add_ss(p, _mm_shuffle_ps(p, p, _MM_SHUFFLE(1, 1, 1, 1)));
+    s = _mm_add_ss(s, _mm_movehl_ps(p, p));
+    return _mm_cvtss_f32(s);
+}
+#endif
 
 /* A growable node array: the top of the tree has one, each task another. */
 typedef struct narr {
@@ -248,12 +306,13 @@ static uint32_t make_leaf(builder *B, const task *t, narr *out)
     memcpy(n->hi, t->bounds.hi, sizeof n->hi);
     n->a = t->b;
     n->b = LZB_LEAF | (t->e - t->b);
+    const lz_sah_prim *refs = B->buf[t->buf];
     for (uint32_t i = t->b; i < t->e; i++)
-        B->idx[i] = B->refs[i].id;
+        B->idx[i] = refs[i].id;
     return me;
 }
 
-/* Splits [b, e) at its middle index; child bounds by two passes. */
+/* Splits [b, e) at its middle index, in place; child bounds by two passes. */
 static uint32_t split_middle(builder *B, const task *t, task *l, task *r)
 {
     uint32_t m = t->b + (t->e - t->b) / 2;
@@ -262,13 +321,15 @@ static uint32_t split_middle(builder *B, const task *t, task *l, task *r)
         fbox_empty(bx[s]);
         fbox_empty(cb[s]);
     }
+    const lz_sah_prim *refs = B->buf[t->buf];
     for (uint32_t i = t->b; i < t->e; i++) {
-        const lz_sah_prim *pr = &B->refs[i];
+        const lz_sah_prim *pr = &refs[i];
         int s = i >= m;
         float c[3] = { cent(pr, 0), cent(pr, 1), cent(pr, 2) };
         fbox_grow(bx[s], pr->lo, pr->hi);
         fbox_grow(cb[s], c, c);
     }
+    l->buf = r->buf = t->buf;
     return m;
 }
 
@@ -280,11 +341,15 @@ typedef struct binset {
 #define lo_of(s, a, k) (&(s)->box[a][k][0])
 #define hi_of(s, a, k) (&(s)->box[a][k][4])
 
+/* One node's binning (and then partition) parameters. */
 typedef struct binjob {
-    const lz_sah_prim *refs;
+    const lz_sah_prim *src;
+    lz_sah_prim *dst;
     uint32_t b, e;
     int nb;
     float cmin[4], scale[4];
+    /* Set for the partition: */
+    int axis, best_k;
 } binjob;
 
 static void bins_clear(binset *s, int nb)
@@ -311,71 +376,68 @@ static void bins_merge(binset *d, const binset *s, int nb)
         }
 }
 
-/* Bins refs[b, e) into s (cleared by the caller); the same bins as bin_of. */
+#if LZB_SSE
+static void binq_init(binq *q, const binjob *j)
+{
+    q->cmin = _mm_loadu_ps(j->cmin);
+    q->scale = _mm_loadu_ps(j->scale);
+    q->zero = _mm_setzero_ps();
+    q->top = _mm_set1_ps((float)(j->nb - 1));
+}
+#endif
+
+/* Bins src[b, e) into s (cleared by the caller). */
 static void bin_range(const binjob *j, uint32_t b, uint32_t e, binset *s)
 {
-    const int nb = j->nb;
 #if LZB_SSE
-    const __m128 cmin = _mm_loadu_ps(j->cmin), scale = _mm_loadu_ps(j->scale);
-    const __m128 zero = _mm_setzero_ps(), top = _mm_set1_ps((float)(nb - 1));
+    binq q;
+    binq_init(&q, j);
     /*
      * Neighbouring primitives often fall in the same bins; a second set of
      * bins for every other primitive halves the chains of dependent
      * load-min-store updates.
      */
     binset *s2 = NULL, local;
-    uint32_t i = b;
+    binset *set[2] = { s, s };
     if (e - b >= 512) {
-        s2 = &local;
-        bins_clear(s2, nb);
-        /* Two primitives an iteration, one into each set: independent chains. */
-        for (; i + 1 < e; i += 2) {
-            const lz_sah_prim *p0 = &j->refs[i], *p1 = &j->refs[i + 1];
+        s2 = set[1] = &local;
+        bins_clear(s2, j->nb);
+    }
+    /*
+     * Two phases a batch, as in part_range: first the bins of each primitive
+     * (loads only), then the updates, whose addresses no longer hang on the
+     * long chain of the bin computation.
+     */
+    enum { BATCH = 32 };
+    int32_t kb[BATCH][4];
+    for (uint32_t i = b; i < e; i += BATCH) {
+        const uint32_t nb = e - i < BATCH ? e - i : BATCH;
 #if defined(__GNUC__)
-            __builtin_prefetch(p0 + 16);
+        __builtin_prefetch(&j->src[i + 2 * BATCH]);
 #endif
-            __m128 lo0 = _mm_loadu_ps(p0->lo), hi0 = _mm_loadu_ps(p0->hi);
-            __m128 lo1 = _mm_loadu_ps(p1->lo), hi1 = _mm_loadu_ps(p1->hi);
-            __m128 f0 = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(lo0, hi0), cmin), scale);
-            __m128 f1 = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(lo1, hi1), cmin), scale);
-            f0 = _mm_min_ps(_mm_max_ps(f0, zero), top);
-            f1 = _mm_min_ps(_mm_max_ps(f1, zero), top);
-            int k0[4], k1[4];
-            _mm_storeu_si128((__m128i *)k0, _mm_cvttps_epi32(f0));
-            _mm_storeu_si128((__m128i *)k1, _mm_cvttps_epi32(f1));
+        for (uint32_t t = 0; t < nb; t++) {
+            __m128 c;
+            _mm_storeu_si128((__m128i *)kb[t], bins4(&q, _mm_loadu_ps(j->src[i + t].lo),
+                                                     _mm_loadu_ps(j->src[i + t].hi), &c));
+        }
+        for (uint32_t t = 0; t < nb; t++) {
+            binset *d = set[t & 1];
+            const __m128 lo = _mm_loadu_ps(j->src[i + t].lo), hi = _mm_loadu_ps(j->src[i + t].hi);
             for (int a = 0; a < 3; a++) {
-                float *bl0 = lo_of(s, a, k0[a]), *bh0 = hi_of(s, a, k0[a]);
-                float *bl1 = lo_of(s2, a, k1[a]), *bh1 = hi_of(s2, a, k1[a]);
-                _mm_storeu_ps(bl0, _mm_min_ps(lo0, _mm_loadu_ps(bl0)));
-                _mm_storeu_ps(bh0, _mm_max_ps(hi0, _mm_loadu_ps(bh0)));
-                _mm_storeu_ps(bl1, _mm_min_ps(lo1, _mm_loadu_ps(bl1)));
-                _mm_storeu_ps(bh1, _mm_max_ps(hi1, _mm_loadu_ps(bh1)));
-                s->n[a][k0[a]]++;
-                s2->n[a][k1[a]]++;
+                float *bl = lo_of(d, a, kb[t][a]), *bh = hi_of(d, a, kb[t][a]);
+                _mm_storeu_ps(bl, _mm_min_ps(lo, _mm_loadu_ps(bl))); /* NaN in lo: keeps the bin */
+                _mm_storeu_ps(bh, _mm_max_ps(hi, _mm_loadu_ps(bh)));
+                d->n[a][kb[t][a]]++;
             }
         }
     }
-    for (; i < e; i++) {
-        const lz_sah_prim *pr = &j->refs[i];
-        __m128 lo = _mm_loadu_ps(pr->lo), hi = _mm_loadu_ps(pr->hi);
-        __m128 f = _mm_mul_ps(_mm_sub_ps(_mm_add_ps(lo, hi), cmin), scale);
-        f = _mm_min_ps(_mm_max_ps(f, zero), top); /* a NaN becomes 0, as in bin_of */
-        int k[4];
-        _mm_storeu_si128((__m128i *)k, _mm_cvttps_epi32(f));
-        for (int a = 0; a < 3; a++) {
-            float *bl = lo_of(s, a, k[a]), *bh = hi_of(s, a, k[a]);
-            _mm_storeu_ps(bl, _mm_min_ps(lo, _mm_loadu_ps(bl))); /* NaN in lo: keeps the bin */
-            _mm_storeu_ps(bh, _mm_max_ps(hi, _mm_loadu_ps(bh)));
-            s->n[a][k[a]]++;
-        }
-    }
     if (s2)
-        bins_merge(s, s2, nb);
+        bins_merge(s, s2, j->nb);
 #else
     for (uint32_t i = b; i < e; i++) {
-        const lz_sah_prim *pr = &j->refs[i];
+        const lz_sah_prim *pr = &j->src[i];
         for (int a = 0; a < 3; a++) {
-            int k = bin_of(cent(pr, a), j->cmin[a], j->scale[a], nb);
+            int k = bin_of(cent(pr, a), j->cmin[a], j->scale[a], j->nb);
             float *bl = lo_of(s, a, k), *bh = hi_of(s, a, k);
             for (int c = 0; c < 3; c++) {
                 bl[c] = fmin_keep(pr->lo[c], bl[c]);
@@ -387,21 +449,120 @@ static void bin_range(const binjob *j, uint32_t b, uint32_t e, binset *s)
 #endif
 }
 
-/* Parallel binning of a large node: fixed chunks, merged in chunk order (exact either way). */
-typedef struct pbin {
-    const binjob *j;
+/*
+ * Moves src[b, e) to dst: bins below best_k on the split axis to lpos, lpos+1, ...,
+ * the others to rpos, rpos+1, ... (a stable partition), and returns each side's
+ * centroid bounds.  The caller has the side counts from the binning.
+ */
+static void part_range(const binjob *j, uint32_t b, uint32_t e, uint32_t lpos, uint32_t rpos,
+                       fbox *lc, fbox *rc)
+{
+    const lz_sah_prim *src = j->src;
+    lz_sah_prim *dst = j->dst;
+    const int a = j->axis;
+#if LZB_SSE
+    binq q;
+    binq_init(&q, j);
+    const __m128i kk = _mm_set1_epi32(j->best_k - 1);
+    const __m128 inf = _mm_set1_ps(HUGE_VALF), ninf = _mm_set1_ps(-HUGE_VALF);
+    /* +inf / -inf for a left (go = 0) and a right (go = 1) primitive, see below. */
+    static const float sel[2][4] = { { -HUGE_VALF, -HUGE_VALF, -HUGE_VALF, -HUGE_VALF },
+                                     { HUGE_VALF, HUGE_VALF, HUGE_VALF, HUGE_VALF } };
+    __m128 lmin = inf, lmax = ninf, rmin = inf, rmax = ninf;
+    /*
+     * Two phases a batch.  The first only loads: each primitive's side, its
+     * destination and the centroid bounds.  The second only copies.  In one
+     * loop, each store's address would hang on the long chain of the side
+     * test, and the next primitive's loads would wait behind it (measured:
+     * 13 ns a primitive in one loop, 3x less in two).
+     */
+    enum { BATCH = 32 };
+    uint32_t pos[BATCH];
+    for (uint32_t i = b; i < e; i += BATCH) {
+        const uint32_t nb = e - i < BATCH ? e - i : BATCH;
+        for (uint32_t t = 0; t < nb; t++) {
+            __m128 lo = _mm_loadu_ps(src[i + t].lo), hi = _mm_loadu_ps(src[i + t].hi), c;
+            __m128i k = bins4(&q, lo, hi, &c);
+            uint32_t go = ((uint32_t)_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(k, kk))) >> a) & 1u;
+            pos[t] = go ? rpos : lpos;
+            lpos += go ^ 1u;
+            rpos += go;
+            /*
+             * The centroid into one side's bounds only, without a branch: with
+             * s = sel[go], max(s, c) is c on the left and +inf on the right,
+             * min(-s, c) is c on the left and -inf on the right (and the other
+             * way round with -s).  A NaN centroid gives NaN, which the outer
+             * min/max ignore (SSE min/max return their second operand then).
+             */
+            __m128 s = _mm_loadu_ps(sel[go]), ns = _mm_loadu_ps(sel[go ^ 1u]);
+            lmin = _mm_min_ps(_mm_max_ps(s, c), lmin);
+            lmax = _mm_max_ps(_mm_min_ps(ns, c), lmax);
+            rmin = _mm_min_ps(_mm_max_ps(ns, c), rmin);
+            rmax = _mm_max_ps(_mm_min_ps(s, c), rmax);
+        }
+        for (uint32_t t = 0; t < nb; t++)
+            dst[pos[t]] = src[i + t];
+    }
+    float t4[4];
+    _mm_storeu_ps(t4, lmin);
+    memcpy(lc->lo, t4, sizeof lc->lo);
+    _mm_storeu_ps(t4, lmax);
+    memcpy(lc->hi, t4, sizeof lc->hi);
+    _mm_storeu_ps(t4, rmin);
+    memcpy(rc->lo, t4, sizeof rc->lo);
+    _mm_storeu_ps(t4, rmax);
+    memcpy(rc->hi, t4, sizeof rc->hi);
+#else
+    fbox_empty(lc);
+    fbox_empty(rc);
+    for (uint32_t i = b; i < e; i++) {
+        const lz_sah_prim *pr = &src[i];
+        float c[3] = { cent(pr, 0), cent(pr, 1), cent(pr, 2) };
+        if (bin_of(c[a], j->cmin[a], j->scale[a], j->nb) >= j->best_k) {
+            dst[rpos++] = *pr;
+            fbox_grow(rc, c, c);
+        } else {
+            dst[lpos++] = *pr;
+            fbox_grow(lc, c, c);
+        }
+    }
+#endif
+}
+
+/*
+ * Large nodes of the top phase are binned and partitioned in fixed chunks on
+ * all threads; the chunks' bins are merged in chunk order (min, max and sums
+ * are exact, so the result equals the serial one).
+ */
+typedef struct pjob {
+    binjob *j;
     binset *sets;
     uint32_t chunk;
-} pbin;
+    uint32_t *lpos, *rpos; /* per chunk, for the partition */
+    fbox *lc, *rc;
+} pjob;
 
 static void pbin_run(void *ctx, uint32_t c)
 {
-    pbin *p = ctx;
+    pjob *p = ctx;
     uint32_t b = p->j->b + c * p->chunk, e = b + p->chunk;
     if (e > p->j->e)
         e = p->j->e;
     bins_clear(&p->sets[c], p->j->nb);
-    bin_range(p->j, b, e, &p->sets[c]);
+    if (b < e)
+        bin_range(p->j, b, e, &p->sets[c]);
+}
+
+static void ppart_run(void *ctx, uint32_t c)
+{
+    pjob *p = ctx;
+    uint32_t b = p->j->b + c * p->chunk, e = b + p->chunk;
+    if (e > p->j->e)
+        e = p->j->e;
+    fbox_empty(&p->lc[c]);
+    fbox_empty(&p->rc[c]);
+    if (b < e)
+        part_range(p->j, b, e, p->lpos[c], p->rpos[c], &p->lc[c], &p->rc[c]);
 }
 
 static void bin_box(const binset *s, int a, int k, fbox *out)
@@ -412,177 +573,199 @@ static void bin_box(const binset *s, int a, int k, fbox *out)
     }
 }
 
-#define PAR_BIN_MIN 65536u
+/*
+ * The best split of one axis: sweeps the bins from the right (areas and
+ * counts of the right sides), then from the left.  Updates *best and *best_k
+ * when a split of this axis costs less.
+ */
+static int sweep_axis(const binset *bins, int a, int nb, uint32_t nprim, uint32_t block, float inv,
+                      float *best, int *best_k)
+{
+    float rcost[NBINS];
+    int found = 0;
+#if LZB_SSE
+    const __m128 vinv = _mm_set1_ps(inv);
+    __m128 lo = _mm_set1_ps(HUGE_VALF), hi = _mm_set1_ps(-HUGE_VALF);
+    uint32_t cnt = 0;
+    for (int k = nb - 1; k > 0; k--) {
+        lo = _mm_min_ps(_mm_loadu_ps(lo_of(bins, a, k)), lo);
+        hi = _mm_max_ps(_mm_loadu_ps(hi_of(bins, a, k)), hi);
+        cnt += bins->n[a][k];
+        rcost[k] = cnt ? area4(lo, hi, vinv) * blocks(cnt, block) : -1.0f;
+    }
+    lo = _mm_set1_ps(HUGE_VALF);
+    hi = _mm_set1_ps(-HUGE_VALF);
+    cnt = 0;
+    for (int k = 1; k < nb; k++) {
+        lo = _mm_min_ps(_mm_loadu_ps(lo_of(bins, a, k - 1)), lo);
+        hi = _mm_max_ps(_mm_loadu_ps(hi_of(bins, a, k - 1)), hi);
+        cnt += bins->n[a][k - 1];
+        if (cnt == 0 || cnt == nprim)
+            continue;
+        float c = area4(lo, hi, vinv) * blocks(cnt, block) + rcost[k];
+        if (c < *best) {
+            *best = c;
+            *best_k = k;
+            found = 1;
+        }
+    }
+#else
+    fbox acc;
+    fbox_empty(&acc);
+    uint32_t cnt = 0;
+    for (int k = nb - 1; k > 0; k--) {
+        fbox bb;
+        bin_box(bins, a, k, &bb);
+        fbox_grow(&acc, bb.lo, bb.hi);
+        cnt += bins->n[a][k];
+        rcost[k] = cnt ? area_scaled(acc.lo, acc.hi, inv) * blocks(cnt, block) : -1.0f;
+    }
+    fbox_empty(&acc);
+    cnt = 0;
+    for (int k = 1; k < nb; k++) {
+        fbox bb;
+        bin_box(bins, a, k - 1, &bb);
+        fbox_grow(&acc, bb.lo, bb.hi);
+        cnt += bins->n[a][k - 1];
+        if (cnt == 0 || cnt == nprim)
+            continue;
+        float c = area_scaled(acc.lo, acc.hi, inv) * blocks(cnt, block) + rcost[k];
+        if (c < *best) {
+            *best = c;
+            *best_k = k;
+            found = 1;
+        }
+    }
+#endif
+    return found;
+}
+
+/* Nodes of the top phase at least this large are binned and partitioned on all threads. */
+#define PAR_MIN_DEFAULT 16384u
+static uint32_t par_min = PAR_MIN_DEFAULT;
+
+void lz_sah_set_parallel_min(uint32_t n) { par_min = n ? n : PAR_MIN_DEFAULT; }
 
 /*
  * Binned SAH split.  Returns the split index m (b < m < e), or 0 when no
  * split beats `leaf_cost` (then *made_leaf is set) or no bin split exists.
+ * On a split the children are in the other array (l->buf = r->buf = !t->buf).
  */
 static uint32_t split_sah(builder *B, const task *t, task *l, task *r, int *made_leaf)
 {
     const uint32_t nprim = t->e - t->b;
     binset bs;
-    binset *bins = &bs;
     binjob j;
-    float scale[3];
     int live[3];
     /* Small nodes get fewer bins: the bins' setup and sweep would cost more than the binning. */
     const int nb = nprim >= NBINS ? NBINS : (nprim < 4 ? 4 : (int)nprim);
     for (int a = 0; a < 3; a++) {
         float ext = t->cbounds.hi[a] - t->cbounds.lo[a];
         live[a] = ext > 0.0f && isfinite(ext);
-        scale[a] = live[a] ? (float)nb / ext : 0.0f;
+        j.scale[a] = live[a] ? (float)nb / ext : 0.0f;
         j.cmin[a] = t->cbounds.lo[a];
-        j.scale[a] = scale[a];
     }
     j.cmin[3] = j.scale[3] = 0.0f;
-    j.refs = B->refs;
+    j.src = B->buf[t->buf];
+    j.dst = B->buf[t->buf ^ 1u];
     j.b = t->b;
     j.e = t->e;
     j.nb = nb;
+    j.axis = j.best_k = 0;
     *made_leaf = 0;
     if (!live[0] && !live[1] && !live[2])
         return 0;
     bins_clear(&bs, nb);
-    if (B->threads > 1 && nprim >= PAR_BIN_MIN && B->in_top) {
-        uint32_t nch = (uint32_t)B->threads * 4;
-        binset *sets = malloc(nch * sizeof *sets);
-        if (sets) {
-            pbin p = { &j, sets, (nprim + nch - 1) / nch };
-            lz_sah_parallel_for(B->threads, nch, pbin_run, &p);
+    /* The parallel path keeps each chunk's bins for the partition's offsets. */
+    pjob pj;
+    memset(&pj, 0, sizeof pj);
+    uint32_t nch = 0;
+    if (B->threads > 1 && nprim >= par_min && B->in_top) {
+        nch = (uint32_t)B->threads * 4;
+        pj.j = &j;
+        pj.chunk = (nprim + nch - 1) / nch;
+        pj.sets = malloc(nch * sizeof *pj.sets);
+        pj.lpos = malloc(2 * nch * sizeof *pj.lpos);
+        pj.lc = malloc(2 * nch * sizeof *pj.lc);
+        if (pj.sets && pj.lpos && pj.lc) {
+            pj.rpos = pj.lpos + nch;
+            pj.rc = pj.lc + nch;
+            lz_sah_parallel_for(B->threads, nch, pbin_run, &pj);
             for (uint32_t c = 0; c < nch; c++)
-                bins_merge(&bs, &sets[c], nb);
-            free(sets);
+                bins_merge(&bs, &pj.sets[c], nb);
         } else {
-            bin_range(&j, t->b, t->e, &bs);
+            free(pj.sets);
+            free(pj.lpos);
+            free(pj.lc);
+            nch = 0;
         }
-    } else {
+    }
+    if (nch == 0)
         bin_range(&j, t->b, t->e, &bs);
-    }
-    double best = HUGE_VAL;
+    const float inv = area_inv(&t->bounds);
+    float best = HUGE_VALF;
     int best_axis = -1, best_k = 0;
-    for (int a = 0; a < 3; a++) {
-        if (!live[a])
-            continue;
-        double rcost[NBINS];
-        fbox acc;
-        fbox_empty(&acc);
-        uint32_t cnt = 0;
-        for (int k = nb - 1; k > 0; k--) {
-            fbox bb;
-            bin_box(bins, a, k, &bb);
-            fbox_grow_box(&acc, &bb);
-            cnt += bins->n[a][k];
-            rcost[k] = cnt ? fbox_area(&acc) * blocks(cnt, B->p.block) : -1.0;
-        }
-        fbox_empty(&acc);
-        cnt = 0;
-        for (int k = 1; k < nb; k++) {
-            fbox bb;
-            bin_box(bins, a, k - 1, &bb);
-            fbox_grow_box(&acc, &bb);
-            cnt += bins->n[a][k - 1];
-            if (cnt == 0 || cnt == nprim)
-                continue;
-            double c = fbox_area(&acc) * blocks(cnt, B->p.block) + rcost[k];
-            if (c < best) {
-                best = c;
-                best_axis = a;
-                best_k = k;
-            }
-        }
+    for (int a = 0; a < 3; a++)
+        if (live[a] && sweep_axis(&bs, a, nb, nprim, B->p.block, inv, &best, &best_k))
+            best_axis = a;
+    int leaf = best_axis < 0;
+    if (!leaf && B->p.sah_leaf && nprim <= B->p.max_leaf) {
+        float area = area_scaled(t->bounds.lo, t->bounds.hi, inv);
+        float leaf_cost = area * blocks(nprim, B->p.block);
+        if (leaf_cost <= (float)B->p.cost_trav * area + best)
+            leaf = *made_leaf = 1;
     }
-    if (best_axis < 0)
+    if (leaf) {
+        if (nch) {
+            free(pj.sets);
+            free(pj.lpos);
+            free(pj.lc);
+        }
         return 0;
-    double area = fbox_area(&t->bounds);
-    if (B->p.sah_leaf && nprim <= B->p.max_leaf) {
-        double leaf_cost = area * blocks(nprim, B->p.block);
-        if (leaf_cost <= B->p.cost_trav * area + best) {
-            *made_leaf = 1;
-            return 0;
-        }
     }
-    /* Partition: bins below best_k go left.  In place, two pointers. */
     const int a = best_axis;
-    const float cmin = t->cbounds.lo[a], sc = scale[a];
-    uint32_t i = t->b, jj = t->e;
-    fbox_empty(&l->cbounds);
-    fbox_empty(&r->cbounds);
-    lz_sah_prim *refs = B->refs;
-#if LZB_SSE
-    /* The same bins as the binning: lane a of (lo + hi), then bin_of. */
-    __m128 lmin = _mm_set1_ps(HUGE_VALF), lmax = _mm_set1_ps(-HUGE_VALF);
-    __m128 rmin = lmin, rmax = lmax;
-    for (;;) {
-        while (i < jj) {
-            __m128 c = _mm_add_ps(_mm_loadu_ps(refs[i].lo), _mm_loadu_ps(refs[i].hi));
-            float cf[4];
-            _mm_storeu_ps(cf, c);
-            if (bin_of(cf[a], cmin, sc, nb) >= best_k)
-                break;
-            lmin = _mm_min_ps(c, lmin);
-            lmax = _mm_max_ps(c, lmax);
-            i++;
+    j.axis = a;
+    j.best_k = best_k;
+    uint32_t nl = 0;
+    for (int k = 0; k < best_k; k++)
+        nl += bs.n[a][k];
+    if (nch) {
+        /* Each chunk's left and right counts from its own bins give its output offsets. */
+        uint32_t lo = t->b, ro = t->b + nl;
+        for (uint32_t c = 0; c < nch; c++) {
+            uint32_t cl = 0, all = 0;
+            for (int k = 0; k < nb; k++) {
+                all += pj.sets[c].n[a][k];
+                if (k < best_k)
+                    cl += pj.sets[c].n[a][k];
+            }
+            pj.lpos[c] = lo;
+            pj.rpos[c] = ro;
+            lo += cl;
+            ro += all - cl;
         }
-        while (i < jj) {
-            __m128 c = _mm_add_ps(_mm_loadu_ps(refs[jj - 1].lo), _mm_loadu_ps(refs[jj - 1].hi));
-            float cf[4];
-            _mm_storeu_ps(cf, c);
-            if (bin_of(cf[a], cmin, sc, nb) < best_k)
-                break;
-            rmin = _mm_min_ps(c, rmin);
-            rmax = _mm_max_ps(c, rmax);
-            jj--;
+        lz_sah_parallel_for(B->threads, nch, ppart_run, &pj);
+        fbox_empty(&l->cbounds);
+        fbox_empty(&r->cbounds);
+        for (uint32_t c = 0; c < nch; c++) {
+            fbox_grow_box(&l->cbounds, &pj.lc[c]);
+            fbox_grow_box(&r->cbounds, &pj.rc[c]);
         }
-        if (i >= jj)
-            break;
-        lz_sah_prim tmp = refs[i];
-        refs[i] = refs[jj - 1];
-        refs[jj - 1] = tmp;
+        free(pj.sets);
+        free(pj.lpos);
+        free(pj.lc);
+    } else {
+        part_range(&j, t->b, t->e, t->b, t->b + nl, &l->cbounds, &r->cbounds);
     }
-    {
-        float t4[4];
-        _mm_storeu_ps(t4, lmin);
-        memcpy(l->cbounds.lo, t4, sizeof l->cbounds.lo);
-        _mm_storeu_ps(t4, lmax);
-        memcpy(l->cbounds.hi, t4, sizeof l->cbounds.hi);
-        _mm_storeu_ps(t4, rmin);
-        memcpy(r->cbounds.lo, t4, sizeof r->cbounds.lo);
-        _mm_storeu_ps(t4, rmax);
-        memcpy(r->cbounds.hi, t4, sizeof r->cbounds.hi);
-    }
-#else
-    for (;;) {
-        while (i < jj) {
-            float c[3] = { cent(&refs[i], 0), cent(&refs[i], 1), cent(&refs[i], 2) };
-            if (bin_of(c[a], cmin, sc, nb) >= best_k)
-                break;
-            fbox_grow(&l->cbounds, c, c);
-            i++;
-        }
-        while (i < jj) {
-            float c[3] = { cent(&refs[jj - 1], 0), cent(&refs[jj - 1], 1), cent(&refs[jj - 1], 2) };
-            if (bin_of(c[a], cmin, sc, nb) < best_k)
-                break;
-            fbox_grow(&r->cbounds, c, c);
-            jj--;
-        }
-        if (i >= jj)
-            break;
-        /* refs[i] goes right, refs[jj-1] goes left: swap them (their centroids are counted next pass). */
-        lz_sah_prim tmp = refs[i];
-        refs[i] = refs[jj - 1];
-        refs[jj - 1] = tmp;
-    }
-#endif
     fbox_empty(&l->bounds);
     fbox_empty(&r->bounds);
     for (int k = 0; k < nb; k++) {
         fbox bb;
-        bin_box(bins, a, k, &bb);
+        bin_box(&bs, a, k, &bb);
         fbox_grow_box(k < best_k ? &l->bounds : &r->bounds, &bb);
     }
-    return i;
+    l->buf = r->buf = t->buf ^ 1u;
+    return t->b + nl;
 }
 
 static uint32_t push_pending(builder *B, const task *t)
@@ -670,7 +853,12 @@ int lz_sah_build(lz_sah_tree *t, lz_sah_prim *prims, uint32_t n, int threads, co
         return 0;
     builder B;
     memset(&B, 0, sizeof B);
-    B.refs = prims;
+    B.buf[0] = prims;
+    B.buf[1] = lz_sah_alloc((size_t)n * sizeof *prims);
+    if (!B.buf[1]) {
+        lz_sah_free(t);
+        return 0;
+    }
     B.idx = t->idx;
     B.p = *p;
     if (B.p.max_leaf < 1)
@@ -681,6 +869,7 @@ int lz_sah_build(lz_sah_tree *t, lz_sah_prim *prims, uint32_t n, int threads, co
     root.b = 0;
     root.e = n;
     root.depth = 0;
+    root.buf = 0;
     fbox_empty(&root.bounds);
     fbox_empty(&root.cbounds);
     for (uint32_t i = 0; i < n; i++) {
@@ -769,6 +958,7 @@ int lz_sah_build(lz_sah_tree *t, lz_sah_prim *prims, uint32_t n, int threads, co
     free(arrs);
     free(topa.p);
     free(B.pending);
+    free(B.buf[1]);
     if (!t->nodes) {
         lz_sah_free(t);
         return 0;

@@ -3,10 +3,13 @@
  * build.h - bvh/ internal: the binned-SAH binary tree builder shared by the
  * generic object tree (bvh.c) and the triangle tree (mesh_accel.c).
  *
- * Determinism (issue 4): the splits depend only on the primitives, the top of
- * the tree is built on one thread, and each subtree below it (a task) writes
- * its nodes to its own array; the arrays are concatenated in task order at
- * the end.  So the tree is the same for every thread count and schedule.
+ * Determinism (issue 4): the splits depend only on the primitives, the
+ * partitions are stable (a node's order does not depend on who moved it), the
+ * top of the tree is built by the calling thread (its large nodes binned and
+ * partitioned in fixed chunks on all threads), and each subtree below it (a
+ * task) writes its nodes to its own array; the arrays are concatenated in
+ * task order at the end.  So the tree is the same for every thread count and
+ * schedule.
  */
 #ifndef LZ_BVH_BUILD_H
 #define LZ_BVH_BUILD_H
@@ -16,8 +19,8 @@
 
 /*
  * A primitive's box, in float, already rounded outward by the caller.  The
- * builder sets id to the primitive's index and reorders the array (it moves
- * boxes with their ids so that partitions stream through memory).
+ * builder sets id to the primitive's index and uses the array as scratch (it
+ * moves boxes with their ids so that partitions stream through memory).
  */
 typedef struct lz_sah_prim {
     float lo[3];
@@ -50,9 +53,14 @@ typedef struct lz_sah_tree {
 
 /*
  * threads: >= 1.  Returns 0 on out of memory or n >= 2^29.  n == 0 gives an
- * empty tree.  prims is reordered (see lz_sah_prim).
+ * empty tree.  prims is left in an unspecified order (see lz_sah_prim).
+ * The build also holds a scratch copy of prims (32 bytes a primitive).
  */
 int lz_sah_build(lz_sah_tree *t, lz_sah_prim *prims, uint32_t n, int threads, const lz_sah_params *p);
+
+/* Tests: nodes of the top phase at least n large are binned and partitioned
+ * on all threads (0 restores the default). */
+void lz_sah_set_parallel_min(uint32_t n);
 void lz_sah_free(lz_sah_tree *t);
 
 /* 0 -> the number of online processors (at least 1). */

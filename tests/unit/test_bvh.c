@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "bvh/bvh.h"
+#include "bvh/build.h"
 #include "bvh/bvh_internal.h"
 #include "harness/test.h"
 
@@ -470,11 +471,21 @@ TEST(bvh_mesh_deterministic_build)
     lz_mesh_accel *a1b = lz_mesh_accel_build(&m, 1);
     lz_mesh_accel *a2 = lz_mesh_accel_build(&m, 2);
     lz_mesh_accel *a3 = lz_mesh_accel_build(&m, 3);
-    CHECK(a1 && a1b && a2 && a3);
+    /* Top nodes of 2000 or more binned and partitioned in chunks on all threads:
+     * the chunked path must give the very same tree as the serial one. */
+    lz_sah_set_parallel_min(2000);
+    lz_mesh_accel *p2 = lz_mesh_accel_build(&m, 2);
+    lz_mesh_accel *p3 = lz_mesh_accel_build(&m, 3);
+    lz_sah_set_parallel_min(0);
+    CHECK(a1 && a1b && a2 && a3 && p2 && p3);
     uint64_t h1 = lz_mesh_accel_hash(a1);
     CHECK(h1 == lz_mesh_accel_hash(a1b));
     CHECK(h1 == lz_mesh_accel_hash(a2));
     CHECK(h1 == lz_mesh_accel_hash(a3));
+    CHECK(h1 == lz_mesh_accel_hash(p2));
+    CHECK(h1 == lz_mesh_accel_hash(p3));
+    lz_mesh_accel_free(p2);
+    lz_mesh_accel_free(p3);
     lz_mesh_accel_prefer_width8(1);
     lz_mesh_accel *b1 = lz_mesh_accel_build(&m, 1), *b2 = lz_mesh_accel_build(&m, 2);
     lz_mesh_accel_prefer_width8(0);
