@@ -840,6 +840,29 @@ static void build_pending(void *ctx, uint32_t i)
     build_rec(pc->B, t, 0, a);
 }
 
+/* Copies task k's nodes to their place in the final array, its child slots shifted. */
+typedef struct concat_ctx {
+    narr *arrs;
+    const uint32_t *off;
+    lz_sah_node *nodes;
+} concat_ctx;
+
+static void concat_task(void *ctx, uint32_t k)
+{
+    concat_ctx *c = ctx;
+    const narr *a = &c->arrs[k];
+    const uint32_t o = c->off[k];
+    lz_sah_node *dst = c->nodes + o;
+    for (uint32_t i = 0; i < a->n; i++) {
+        lz_sah_node nd = a->p[i];
+        if (!(nd.b & LZB_LEAF)) {
+            nd.a += o;
+            nd.b += o;
+        }
+        dst[i] = nd;
+    }
+}
+
 int lz_sah_build(lz_sah_tree *t, lz_sah_prim *prims, uint32_t n, int threads, const lz_sah_params *p)
 {
     memset(t, 0, sizeof *t);
@@ -936,17 +959,8 @@ int lz_sah_build(lz_sah_tree *t, lz_sah_prim *prims, uint32_t n, int threads, co
                 }
                 t->nodes[i] = nd;
             }
-            for (uint32_t k = 0; k < B.npending; k++) {
-                lz_sah_node *dst = t->nodes + off[k];
-                for (uint32_t i = 0; i < arrs[k].n; i++) {
-                    lz_sah_node nd = arrs[k].p[i];
-                    if (!(nd.b & LZB_LEAF)) {
-                        nd.a += off[k];
-                        nd.b += off[k];
-                    }
-                    dst[i] = nd;
-                }
-            }
+            concat_ctx cc = { arrs, off, t->nodes };
+            lz_sah_parallel_for(threads, B.npending, concat_task, &cc);
             free(off);
         } else {
             free(t->nodes);
