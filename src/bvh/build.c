@@ -241,7 +241,19 @@ static inline int bin_of(float c, float cmin, float scale, int nb)
 #else
 typedef struct binq {
     __m128 cmin, scale, zero, top;
+    __m128 xyz; /* all ones in lanes 0-2, zero in lane 3 */
 } binq;
+
+/*
+ * A primitive's lo and hi with lane 3 (its id, and the pad) cleared.  The id
+ * read as a float is a denormal, and arithmetic on denormals takes a
+ * microcode assist: measured, it made some San Miguel builds 1.7x slower.
+ */
+static inline void load_box(const binq *q, const lz_sah_prim *pr, __m128 *lo, __m128 *hi)
+{
+    *lo = _mm_and_ps(_mm_loadu_ps(pr->lo), q->xyz);
+    *hi = _mm_and_ps(_mm_loadu_ps(pr->hi), q->xyz);
+}
 
 /*
  * A primitive's doubled centroid (*c) and its bins on the three axes (lane 3
@@ -271,12 +283,20 @@ static inline float area4(__m128 lo, __m128 hi, __m128 inv)
 }
 #endif
 
-/* A growable node array: the top of the tree has one, each task another. */
+/*
+ * Where a subtree's nodes go: slots base, base+1, ... of the final array,
+ * held at p[0], p[1], ...  The top of the tree has a growable one (base 0);
+ * each task gets a fixed region of the final array big enough for any
+ * subtree of its primitives.
+ */
 typedef struct narr {
     lz_sah_node *p;
-    uint32_t n, cap;
+    uint32_t base, n, cap;
+    int fixed;
     int oom;
 } narr;
+
+static inline lz_sah_node *narr_at(narr *a, uint32_t slot) { return &a->p[slot - a->base]; }
 
 /* Child values >= this (and below LZB_LEAF) in the top array name pending task value - PENDING_MIN. */
 #define PENDING_MIN 0x40000000u
@@ -284,6 +304,10 @@ typedef struct narr {
 static uint32_t narr_alloc(narr *a)
 {
     if (a->n == a->cap) {
+        if (a->fixed) { /* cannot happen: 2n - 1 nodes hold any tree of n primitives */
+            a->oom = 1;
+            return UINT32_MAX;
+        }
         uint32_t nc = a->cap ? 2 * a->cap : 256;
         lz_sah_node *np = realloc(a->p, (size_t)nc * sizeof *np);
         if (!np) {
@@ -293,7 +317,7 @@ static uint32_t narr_alloc(narr *a)
         a->p = np;
         a->cap = nc;
     }
-    return a->n++;
+    return a->base + a->n++;
 }
 
 static uint32_t make_leaf(builder *B, const task *t, narr *out)
@@ -301,7 +325,7 @@ static uint32_t make_leaf(builder *B, const task *t, narr *out)
     uint32_t me = narr_alloc(out);
     if (me == UINT32_MAX)
         return 0;
-    lz_sah_node *n = &out->p[me];
+    lz_sah_node *n = narr_at(out, me);
     memcpy(n->lo, t->bounds.lo, sizeof n->lo);
     memcpy(n->hi, t->bounds.hi, sizeof n->hi);
     n->a = t->b;
@@ -383,6 +407,7 @@ static void binq_init(binq *q, const binjob *j)
     q->scale = _mm_loadu_ps(j->scale);
     q->zero = _mm_setzero_ps();
     q->top = _mm_set1_ps((float)(j->nb - 1));
+    q->xyz = _mm_castsi128_ps(_mm_set_epi32(0, -1, -1, -1));
 }
 #endif
 
@@ -416,13 +441,14 @@ static void bin_range(const binjob *j, uint32_t b, uint32_t e, binset *s)
         __builtin_prefetch(&j->src[i + 2 * BATCH]);
 #endif
         for (uint32_t t = 0; t < nb; t++) {
-            __m128 c;
-            _mm_storeu_si128((__m128i *)kb[t], bins4(&q, _mm_loadu_ps(j->src[i + t].lo),
-                                                     _mm_loadu_ps(j->src[i + t].hi), &c));
+            __m128 lo, hi, c;
+            load_box(&q, &j->src[i + t], &lo, &hi);
+            _mm_storeu_si128((__m128i *)kb[t], bins4(&q, lo, hi, &c));
         }
         for (uint32_t t = 0; t < nb; t++) {
             binset *d = set[t & 1];
-            const __m128 lo = _mm_loadu_ps(j->src[i + t].lo), hi = _mm_loadu_ps(j->src[i + t].hi);
+            __m128 lo, hi;
+            load_box(&q, &j->src[i + t], &lo, &hi);
             for (int a = 0; a < 3; a++) {
                 float *bl = lo_of(d, a, kb[t][a]), *bh = hi_of(d, a, kb[t][a]);
                 _mm_storeu_ps(bl, _mm_min_ps(lo, _mm_loadu_ps(bl))); /* NaN in lo: keeps the bin */
@@ -481,7 +507,8 @@ static void part_range(const binjob *j, uint32_t b, uint32_t e, uint32_t lpos, u
     for (uint32_t i = b; i < e; i += BATCH) {
         const uint32_t nb = e - i < BATCH ? e - i : BATCH;
         for (uint32_t t = 0; t < nb; t++) {
-            __m128 lo = _mm_loadu_ps(src[i + t].lo), hi = _mm_loadu_ps(src[i + t].hi), c;
+            __m128 lo, hi, c;
+            load_box(&q, &src[i + t], &lo, &hi);
             __m128i k = bins4(&q, lo, hi, &c);
             uint32_t go = ((uint32_t)_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpgt_epi32(k, kk))) >> a) & 1u;
             pos[t] = go ? rpos : lpos;
@@ -809,58 +836,35 @@ static uint32_t build_rec(builder *B, const task *t, int top, narr *out)
     uint32_t me = narr_alloc(out);
     if (me == UINT32_MAX)
         return 0;
-    memcpy(out->p[me].lo, t->bounds.lo, sizeof out->p[me].lo);
-    memcpy(out->p[me].hi, t->bounds.hi, sizeof out->p[me].hi);
+    memcpy(narr_at(out, me)->lo, t->bounds.lo, sizeof t->bounds.lo);
+    memcpy(narr_at(out, me)->hi, t->bounds.hi, sizeof t->bounds.hi);
     uint32_t lc = build_rec(B, &l, top, out);
     uint32_t rc = build_rec(B, &r, top, out);
-    out->p[me].a = lc;
-    out->p[me].b = rc;
+    narr_at(out, me)->a = lc; /* out->p of the top array may have moved */
+    narr_at(out, me)->b = rc;
     return me;
 }
 
 typedef struct pending_ctx {
     builder *B;
+    lz_sah_node *nodes; /* the final array */
+    uint32_t ntop;      /* slots before the tasks' regions */
     narr *arrs;
 } pending_ctx;
+
+/* Task i's region of the final array: slots ntop + 2b .. ntop + 2e - 2 (2n - 1 nodes). */
+static uint32_t region_of(uint32_t ntop, const task *t) { return ntop + 2 * t->b; }
 
 static void build_pending(void *ctx, uint32_t i)
 {
     pending_ctx *pc = ctx;
     const task *t = &pc->B->pending[i];
-    /* A subtree of n primitives has at most 2n-1 nodes: reserve that once.
-     * Large reservations are mapped lazily, so only the pages used cost. */
     narr *a = &pc->arrs[i];
+    a->base = region_of(pc->ntop, t);
+    a->p = pc->nodes + a->base;
     a->cap = 2 * (t->e - t->b) - 1;
-    a->p = lz_sah_alloc((size_t)a->cap * sizeof *a->p);
-    if (!a->p) {
-        a->cap = 0;
-        a->oom = 1;
-        return;
-    }
+    a->fixed = 1;
     build_rec(pc->B, t, 0, a);
-}
-
-/* Copies task k's nodes to their place in the final array, its child slots shifted. */
-typedef struct concat_ctx {
-    narr *arrs;
-    const uint32_t *off;
-    lz_sah_node *nodes;
-} concat_ctx;
-
-static void concat_task(void *ctx, uint32_t k)
-{
-    concat_ctx *c = ctx;
-    const narr *a = &c->arrs[k];
-    const uint32_t o = c->off[k];
-    lz_sah_node *dst = c->nodes + o;
-    for (uint32_t i = 0; i < a->n; i++) {
-        lz_sah_node nd = a->p[i];
-        if (!(nd.b & LZB_LEAF)) {
-            nd.a += o;
-            nd.b += o;
-        }
-        dst[i] = nd;
-    }
 }
 
 int lz_sah_build(lz_sah_tree *t, lz_sah_prim *prims, uint32_t n, int threads, const lz_sah_params *p)
@@ -908,72 +912,64 @@ int lz_sah_build(lz_sah_tree *t, lz_sah_prim *prims, uint32_t n, int threads, co
     B.defer_below = top ? n / (16u * (uint32_t)threads) : 0;
     if (B.defer_below < 1024)
         B.defer_below = 1024;
+    /*
+     * The final array: the top nodes, then each task's region (its subtree
+     * has at most 2n - 1 nodes; the rest of the region stays unused, and
+     * untouched pages cost nothing).  With one thread there is no top phase
+     * and the whole tree is built straight into it.
+     */
     narr topa;
     memset(&topa, 0, sizeof topa);
-    if (!top) {
-        topa.cap = 2 * n - 1;
-        topa.p = lz_sah_alloc((size_t)topa.cap * sizeof *topa.p);
-        if (!topa.p)
-            topa.cap = 0;
-    }
     B.threads = threads;
     B.in_top = top;
-    build_rec(&B, &root, top, &topa);
+    int oom = 0;
+    if (top) {
+        build_rec(&B, &root, 1, &topa);
+        oom = B.oom || topa.oom;
+    }
     B.in_top = 0;
+    const uint32_t ntop = topa.n;
+    t->nodes = oom ? NULL : lz_sah_alloc(((size_t)ntop + 2 * (size_t)n) * sizeof *t->nodes);
     narr *arrs = NULL;
-    int oom = B.oom || topa.oom;
-    if (!oom && B.npending) {
-        arrs = calloc(B.npending, sizeof *arrs);
+    if (t->nodes && !top) {
+        narr all;
+        memset(&all, 0, sizeof all);
+        all.p = t->nodes;
+        all.cap = 2 * n - 1;
+        all.fixed = 1;
+        build_rec(&B, &root, 0, &all);
+        oom = all.oom;
+        t->nnodes = all.n;
+    } else if (t->nodes) {
+        for (uint32_t i = 0; i < ntop; i++) {
+            lz_sah_node nd = topa.p[i];
+            if (!(nd.b & LZB_LEAF)) {
+                if (nd.a >= PENDING_MIN)
+                    nd.a = region_of(ntop, &B.pending[nd.a - PENDING_MIN]);
+                if (nd.b >= PENDING_MIN)
+                    nd.b = region_of(ntop, &B.pending[nd.b - PENDING_MIN]);
+            }
+            t->nodes[i] = nd;
+        }
+        arrs = calloc(B.npending ? B.npending : 1, sizeof *arrs);
         if (!arrs) {
             oom = 1;
         } else {
-            pending_ctx pc = { &B, arrs };
+            pending_ctx pc = { &B, t->nodes, ntop, arrs };
             lz_sah_parallel_for(threads, B.npending, build_pending, &pc);
-        }
-    }
-    /* Concatenate: the top array, then each task's in task order. */
-    uint64_t total = topa.n;
-    for (uint32_t k = 0; arrs && k < B.npending; k++) {
-        oom |= arrs[k].oom;
-        total += arrs[k].n;
-    }
-    if (!oom && total < PENDING_MIN) {
-        t->nodes = lz_sah_alloc((size_t)total * sizeof *t->nodes);
-        t->nnodes = (uint32_t)total;
-    }
-    if (t->nodes) {
-        uint32_t *off = malloc((B.npending + 1) * sizeof *off);
-        if (off) {
-            uint32_t o = topa.n;
+            uint64_t total = ntop;
             for (uint32_t k = 0; k < B.npending; k++) {
-                off[k] = o;
-                o += arrs[k].n;
+                oom |= arrs[k].oom;
+                total += arrs[k].n;
             }
-            for (uint32_t i = 0; i < topa.n; i++) {
-                lz_sah_node nd = topa.p[i];
-                if (!(nd.b & LZB_LEAF)) {
-                    if (nd.a >= PENDING_MIN)
-                        nd.a = off[nd.a - PENDING_MIN];
-                    if (nd.b >= PENDING_MIN)
-                        nd.b = off[nd.b - PENDING_MIN];
-                }
-                t->nodes[i] = nd;
-            }
-            concat_ctx cc = { arrs, off, t->nodes };
-            lz_sah_parallel_for(threads, B.npending, concat_task, &cc);
-            free(off);
-        } else {
-            free(t->nodes);
-            t->nodes = NULL;
+            t->nnodes = (uint32_t)total;
         }
     }
-    for (uint32_t k = 0; arrs && k < B.npending; k++)
-        free(arrs[k].p);
     free(arrs);
     free(topa.p);
     free(B.pending);
     free(B.buf[1]);
-    if (!t->nodes) {
+    if (!t->nodes || oom) {
         lz_sah_free(t);
         return 0;
     }

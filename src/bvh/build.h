@@ -7,9 +7,9 @@
  * partitions are stable (a node's order does not depend on who moved it), the
  * top of the tree is built by the calling thread (its large nodes binned and
  * partitioned in fixed chunks on all threads), and each subtree below it (a
- * task) writes its nodes to its own array; the arrays are concatenated in
- * task order at the end.  So the tree is the same for every thread count and
- * schedule.
+ * task) writes its nodes to a region of the final array fixed by its
+ * primitive range.  So the tree is the same for every thread count and
+ * schedule (its slot numbers are not; walk it from the root).
  */
 #ifndef LZ_BVH_BUILD_H
 #define LZ_BVH_BUILD_H
@@ -45,8 +45,8 @@ typedef struct lz_sah_params {
 } lz_sah_params;
 
 typedef struct lz_sah_tree {
-    lz_sah_node *nodes; /* depth-first within each subtree; root at 0 */
-    uint32_t nnodes; /* 2 * leaves - 1 */
+    lz_sah_node *nodes; /* by slot, root at 0; unused slots may lie between subtrees */
+    uint32_t nnodes; /* nodes in the tree: 2 * leaves - 1 (not the array's length) */
     uint32_t *idx;   /* n primitive indices in leaf order */
     uint32_t n;
 } lz_sah_tree;
