@@ -464,19 +464,27 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
                prim[0].o[0], prim[0].o[1], prim[0].o[2], prim[0].d[0], prim[0].d[1], prim[0].d[2], inc[0].o[0], inc[0].o[1],
                inc[0].o[2], inc[0].d[0], inc[0].d[1], inc[0].d[2]);
 
-    /* Builds: median of 3 (after one warm-up) at 1 and 2 threads. */
+    /*
+     * Builds at 1 and 2 threads: one warm-up each, then g_runs rounds in which
+     * a luz build and an Embree build alternate, so both see the same load
+     * on a shared machine; medians of each.
+     */
     double lbuild[3] = { 0, 0, 0 }, ebuild[3] = { 0, 0, 0 }, lbuild_cpu[3] = { 0, 0, 0 },
            ebuild_cpu[3] = { 0, 0, 0 };
     lz_mesh_accel *acc = NULL;
+#ifdef LZ_BENCH_EMBREE
+    ebvh E[3];
+#endif
     for (int th = 1; th <= 2; th++) {
-        double bt[5], bc[5];
-        for (int r = 0; r < 4; r++) {
+        double bt[64], bc[64], et[64], ec[64];
+        const int nr = g_runs < 64 ? g_runs : 64;
+        for (int r = 0; r <= nr; r++) {
             double t0 = now(), c0 = proc_cpu();
             lz_mesh_accel *a = lz_mesh_accel_build(&m, th);
-            double dt = now() - t0;
+            double dt = now() - t0, dc = proc_cpu() - c0;
             if (r > 0) {
                 bt[r - 1] = dt;
-                bc[r - 1] = proc_cpu() - c0;
+                bc[r - 1] = dc;
             }
             if (acc && lz_mesh_accel_hash(a) != lz_mesh_accel_hash(acc))
                 printf("   WARNING: the tree differs between builds\n");
@@ -484,35 +492,37 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
                 acc = a;
             else
                 lz_mesh_accel_free(a);
+#ifdef LZ_BENCH_EMBREE
+            ebvh e;
+            embree_build(&e, &m, th);
+            if (r > 0) {
+                et[r - 1] = e.build_s;
+                ec[r - 1] = e.build_cpu;
+            }
+            if (r < nr)
+                embree_free(&e);
+            else
+                E[th] = e;
+#else
+            (void)et;
+            (void)ec;
+#endif
         }
-        lbuild[th] = median(bt, 3);
-        lbuild_cpu[th] = median(bc, 3);
+        lbuild[th] = median(bt, nr);
+        lbuild_cpu[th] = median(bc, nr);
+#ifdef LZ_BENCH_EMBREE
+        ebuild[th] = median(et, nr);
+        ebuild_cpu[th] = median(ec, nr);
+#endif
     }
     size_t mesh_bytes = lz_mesh_arrays_bytes(&m), tree_bytes = lz_mesh_accel_bytes(acc);
     lz_mesh_accel_stats st;
     lz_mesh_accel_get_stats(acc, &st);
-    printf("   luz tree: %u nodes, %u leaves (%.2f tris/leaf), depth %d; %s kernels\n", st.nodes, st.leaves,
-           st.avg_fill, st.depth, lz_mesh_accel_width(acc) == 8 ? "8-wide AVX2 nodes, SSE leaves" : lz_mesh_accel_has_simd() ? "4-wide SSE2" : "4-wide portable C");
+    printf("   luz tree: %u nodes, %u leaves (%.2f tris/leaf), depth %d, hash %016llx; %s kernels\n", st.nodes,
+           st.leaves, st.avg_fill, st.depth, (unsigned long long)lz_mesh_accel_hash(acc),
+           lz_mesh_accel_width(acc) == 8 ? "8-wide AVX2 nodes, SSE leaves" : lz_mesh_accel_has_simd() ? "4-wide SSE2" : "4-wide portable C");
 
 #ifdef LZ_BENCH_EMBREE
-    ebvh E[3];
-    for (int th = 1; th <= 2; th++) {
-        double bt[3], bc[3];
-        for (int r = 0; r < 4; r++) {
-            ebvh e;
-            embree_build(&e, &m, th);
-            if (r > 0) {
-                bt[r - 1] = e.build_s;
-                bc[r - 1] = e.build_cpu;
-            }
-            if (r < 3)
-                embree_free(&e);
-            else
-                E[th] = e;
-        }
-        ebuild[th] = median(bt, 3);
-        ebuild_cpu[th] = median(bc, 3);
-    }
     double ebpt = (double)E[1].bytes / m.ntris;
 #endif
     (void)ebuild;
