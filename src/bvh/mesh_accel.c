@@ -440,6 +440,12 @@ typedef struct mray {
 /* 1 + 2 gamma(3) in float: widens far distances to cover slab rounding (Ize 2013). */
 #define FAR_WIDEN (1.0f + 2.0f * (3.0f * 0x1p-24f / (1.0f - 3.0f * 0x1p-24f)))
 
+/*
+ * Per-ray set-up.  It costs a fair share of a coherent ray's time, so the
+ * divisions go 4 lanes at a time under SSE (IEEE division either way: the
+ * same values as the portable path) and the axis choice avoids branches
+ * (an incoherent ray's dominant axis is a coin toss for the predictor).
+ */
 static int setup_ray(mray *q, const lz_ray *r)
 {
     const double dd[3] = { r->d.x, r->d.y, r->d.z };
@@ -447,29 +453,48 @@ static int setup_ray(mray *q, const lz_ray *r)
     for (int k = 0; k < 3; k++) {
         q->o[k] = (float)od[k];
         q->d[k] = (float)dd[k];
+    }
+#if LZ_BVH_SSE
+    float inv4[4];
+    _mm_storeu_ps(inv4, _mm_div_ps(_mm_set1_ps(1.0f), _mm_setr_ps(q->d[0], q->d[1], q->d[2], 1.0f)));
+#endif
+    for (int k = 0; k < 3; k++) {
+#if LZ_BVH_SSE
+        q->inv[k] = inv4[k];
+#else
         q->inv[k] = 1.0f / q->d[k]; /* +-0 -> +-inf: the NaN slab is skipped */
+#endif
         q->invf[k] = q->inv[k] * FAR_WIDEN;
         int neg = q->inv[k] < 0.0f;
         q->nb[k] = 2 * k + neg;
         q->fb[k] = 2 * k + 1 - neg;
     }
-    float ax = fabsf(q->d[0]), ay = fabsf(q->d[1]), az = fabsf(q->d[2]);
-    int kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
+    const float ax = fabsf(q->d[0]), ay = fabsf(q->d[1]), az = fabsf(q->d[2]);
+    const int xy = ax > ay;
+    const float mxy = xy ? ax : ay;
+    const int kz = mxy > az ? 1 - xy : 2;
     int kx = kz == 2 ? 0 : kz + 1;
     int ky = kx == 2 ? 0 : kx + 1;
-    if (q->d[kz] < 0.0f) {
-        int tmp = kx;
-        kx = ky;
-        ky = tmp;
-    }
+    const int flip = q->d[kz] < 0.0f;
+    const int kx0 = kx;
+    kx = flip ? ky : kx;
+    ky = flip ? kx0 : ky;
     q->kx = kx;
     q->ky = ky;
     q->kz = kz;
     if (!(q->d[kz] != 0.0f))
         return 0; /* zero or NaN direction: nothing to hit */
+#if LZ_BVH_SSE
+    float s4[4];
+    _mm_storeu_ps(s4, _mm_div_ps(_mm_setr_ps(q->d[kx], q->d[ky], 1.0f, 1.0f),
+                                 _mm_setr_ps(q->d[kz], q->d[kz], 1.0f, 1.0f)));
+    q->sx = s4[0];
+    q->sy = s4[1];
+#else
     q->sx = q->d[kx] / q->d[kz];
     q->sy = q->d[ky] / q->d[kz];
-    q->sz = 1.0f / q->d[kz];
+#endif
+    q->sz = q->inv[kz]; /* 1 / d[kz], the same division */
     return 1;
 }
 
@@ -622,27 +647,42 @@ typedef struct dray {
     double o[3], sx, sy, sz;
     int kx, ky, kz;
     double tmin, tmax; /* tmax: the nearest accepted hit so far */
+    const lz_ray *r;
+    int ready; /* sx, sy, sz are set at the first candidate: most rays never get one */
 } dray;
 
 static void setup_dray(dray *p, const mray *q, const lz_ray *r, double tmin, double tmax)
 {
-    const double d[3] = { r->d.x, r->d.y, r->d.z };
     p->o[0] = r->o.x;
     p->o[1] = r->o.y;
     p->o[2] = r->o.z;
     p->kx = q->kx;
     p->ky = q->ky;
     p->kz = q->kz;
-    p->sx = d[q->kx] / d[q->kz];
-    p->sy = d[q->ky] / d[q->kz];
-    p->sz = 1.0 / d[q->kz];
     p->tmin = tmin;
     p->tmax = tmax;
+    p->r = r;
+    p->ready = 0;
 }
 
-/* Double t, u, v of lane i of a block; returns 0 if its determinant vanishes in double. */
-static int refine(const tri4 *b, int i, const dray *p, double *t, double *u, double *v)
+static void dray_ready(dray *p)
 {
+    const double d[3] = { p->r->d.x, p->r->d.y, p->r->d.z };
+    p->sx = d[p->kx] / d[p->kz];
+    p->sy = d[p->ky] / d[p->kz];
+    p->sz = 1.0 / d[p->kz];
+    p->ready = 1;
+}
+
+/*
+ * Double t of lane i of a block, and the V, W and determinant its u, v come
+ * from (divided only for the hit finally reported); returns 0 if the
+ * determinant vanishes in double.
+ */
+static int refine(const tri4 *b, int i, dray *p, double *t, double uvd[3])
+{
+    if (!p->ready)
+        dray_ready(p);
     double px[3], py[3], pz[3];
     for (int k = 0; k < 3; k++) {
         double z = (double)b->v[k][p->kz][i] - p->o[p->kz];
@@ -657,14 +697,16 @@ static int refine(const tri4 *b, int i, const dray *p, double *t, double *u, dou
     if (!(det != 0.0))
         return 0;
     *t = (U * pz[0] + V * pz[1] + W * pz[2]) / det;
-    *u = V / det;
-    *v = W / det;
+    uvd[0] = V;
+    uvd[1] = W;
+    uvd[2] = det;
     return 1;
 }
 
 typedef struct mhit {
     int64_t prim;
-    double t, u, v;
+    double t;
+    double uvd[3]; /* u = uvd[0] / uvd[2], v = uvd[1] / uvd[2] */
 } mhit;
 
 static inline int lowest_bit(int m)
@@ -816,17 +858,17 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
                 if (!(mask & (1 << i)))
                     continue;
                 mask &= ~(1 << i);
-                double td, u, v;
-                if (!refine(b, i, p, &td, &u, &v)) {
+                double td, uvd[3];
+                if (!refine(b, i, p, &td, uvd)) {
                     td = t[i]; /* float says hit, double says degenerate: keep float */
-                    u = v = 1.0 / 3.0;
+                    uvd[0] = uvd[1] = 1.0; /* u = v = 1/3 */
+                    uvd[2] = 3.0;
                 }
                 if (!(td > p->tmin && td < p->tmax))
                     continue;
                 h->prim = b->prim[i];
                 h->t = td;
-                h->u = u;
-                h->v = v;
+                memcpy(h->uvd, uvd, sizeof uvd);
                 found = 1;
                 if (any)
                     return 1;
@@ -959,17 +1001,17 @@ LZ_AVX2_FN static int traverse8(const lz_mesh_accel *a, const mray *q, dray *p, 
                 if (!(mask & (1 << i)))
                     continue;
                 mask &= ~(1 << i);
-                double td, u, v;
-                if (!refine(b, i, p, &td, &u, &v)) {
+                double td, uvd[3];
+                if (!refine(b, i, p, &td, uvd)) {
                     td = t[i];
-                    u = v = 1.0 / 3.0;
+                    uvd[0] = uvd[1] = 1.0;
+                    uvd[2] = 3.0;
                 }
                 if (!(td > p->tmin && td < p->tmax))
                     continue;
                 h->prim = b->prim[i];
                 h->t = td;
-                h->u = u;
-                h->v = v;
+                memcpy(h->uvd, uvd, sizeof uvd);
                 found = 1;
                 if (any)
                     return 1;
@@ -1010,8 +1052,8 @@ int lz_mesh_accel_intersect(const lz_mesh_accel *a, const lz_mesh *m, const lz_r
         return 0;
 #endif
     hit->t = h.t;
-    hit->u = h.u;
-    hit->v = h.v;
+    hit->u = h.uvd[0] / h.uvd[2];
+    hit->v = h.uvd[1] / h.uvd[2];
     hit->prim = (int)h.prim;
     return 1;
 }
