@@ -43,10 +43,13 @@ shq() {
     printf "'%s'" "$(printf '%s' "$1" | sed "s/'/'\\\\''/g")"
 }
 
-# check_cache_pixels: the manifest's `cache:N` exemption. Every pixel over max_abs must be
-# one that POV-Ray's shadow cache (povray-semantics.md 6.3) changed: rendered alone by
-# POV-Ray (so the cache starts empty) it must agree with luz within 2/65535. Live only;
-# against committed references the pixels can only be counted. Sets status and note.
+# check_cache_pixels: the manifest's `cache:N` exemption. Every pixel over max_abs (at
+# most N) must be one that POV-Ray's shadow cache (povray-semantics.md 6.3) changed:
+# rendered alone by POV-Ray (so the cache starts empty) it must agree with luz within
+# 2/65535. Those pixels are then replaced by their lone renders and the images compared
+# again with the scene's thresholds and no exemption: that comparison decides. Live only;
+# against committed references the pixels can only be counted (imgdiff --allow N
+# decides). Sets status and note.
 check_cache_pixels() {
     lim=$maxabs
     [ "$lim" = - ] && lim=257
@@ -57,23 +60,29 @@ check_cache_pixels() {
         note="${note:+$note; }$nover pixel(s) over max_abs exempt as shadow-cache pixels (not verified: no live POV-Ray)"
         return 0
     fi
-    bad=
-    while read -r px py pd; do
-        xc_render_pov_pixel "$scene" "$base.px.ppm" "$w" "$h" "$px" "$py" "$popts" "$base.px.log" ||
-            { bad="$bad $px,$py(povray failed)"; continue; }
-        a=$(xc_pixel "$base.px.ppm" "$w" "$h" "$px" "$py")
-        b=$(xc_pixel "$base.luz.ppm" "$w" "$h" "$px" "$py")
-        if ! echo "$a $b" | awk '{ for (c = 1; c <= 3; c++) { d = $c - $(c + 3); if (d < 0) d = -d; if (d > 2) exit 1 } }'; then
-            bad="$bad $px,$py(pov alone $a, luz $b)"
-        fi
-    done <"$base.cache.txt"
-    rm -f "$base.px.ppm"
-    if [ -n "$bad" ]; then
+    if [ "$nover" -gt "${allow#cache:}" ]; then
         status=FAIL
-        note="${note:+$note; }not explained by the shadow cache:$bad"
-    else
-        note="${note:+$note; }$nover pixel(s) over max_abs, each confirmed as a shadow-cache pixel (POV-Ray rendering that pixel alone agrees with luz)"
+        note="${note:+$note; }$nover pixels over max_abs, more than the manifest's cap ${allow#cache:}"
+        return 0
     fi
+    if ! xc_cache_patch "$scene" "$base.pov.ppm" "$base.luz.ppm" "$base.patched.ppm" "$w" "$h" "$popts" \
+        "$base.cache.txt" 1; then
+        status=FAIL
+        note="${note:+$note; }not explained by the shadow cache: $XC_CACHE_BAD"
+        return 0
+    fi
+    set --
+    [ "$maxabs" = - ] || set -- "$@" --max-abs "$maxabs"
+    [ "$maxover2" = - ] || set -- "$@" --max-over2 "$maxover2"
+    pres=$("$IMGDIFF" "$@" "$base.patched.ppm" "$base.luz.ppm" 2>&1)
+    pst=$?
+    pm=$(printf '%s\n' "$pres" | awk '/^imgdiff: / { sub(/^imgdiff: [^ ]* vs [^ ]* [0-9]*x[0-9]* /, ""); sub(/ (PASS|FAIL)$/, ""); print; exit }')
+    if [ $pst -eq 0 ]; then
+        status=PASS
+    else
+        status=FAIL
+    fi
+    note="${note:+$note; }$nover pixel(s) over max_abs, each confirmed as a shadow-cache pixel (POV-Ray rendering that pixel alone agrees with luz); with those replaced: $pm"
 }
 
 # ---- one scene (run by the parallel driver below) ----
@@ -176,7 +185,7 @@ run_one() {
         1) status=FAIL ;;
         *) note="${note:+$note; }imgdiff exit $dst: $(xc_log_head "$base.diff.log" 3 | tr '\n' ' ')" ;;
         esac
-        case $allow in cache:*) [ $status = PASS ] && check_cache_pixels ;; esac
+        case $allow in cache:*) { [ $status = PASS ] || [ "$mode" = live ]; } && [ $dst -le 1 ] && check_cache_pixels ;; esac
     fi
     # Web-viewable images (sRGB-encoded, so dark linear values are visible).
     [ -s "$base.pov.$ext" ] && "$IMGDIFF" --convert "$base.pov.$ext" "$base.pov.png" --srgb >/dev/null 2>&1

@@ -241,3 +241,49 @@ xc_render_pov_pixel() {
         [ "$7" = - ] || printf '%s,' "$7"
     )+SC$_sc,+EC$_ec,+SR$_sr,+ER$_er" "$8"
 }
+
+# xc_copy_pixel SRC DST W H X Y: copies pixel (X,Y) of 16-bit PPM SRC into DST in place
+# (both W x H; their headers may differ).
+xc_copy_pixel() {
+    _ss=$(wc -c <"$1" | tr -d ' ') _ds=$(wc -c <"$2" | tr -d ' ')
+    _so=$((_ss - $3 * $4 * 6 + ($6 * $3 + $5) * 6))
+    _do=$((_ds - $3 * $4 * 6 + ($6 * $3 + $5) * 6))
+    dd if="$1" bs=1 skip="$_so" count=6 2>/dev/null | dd of="$2" bs=1 seek="$_do" conv=notrunc 2>/dev/null
+}
+
+# xc_cache_patch SCENE POV LUZ PATCHED W H OPTS LIST JOBS: the shadow-cache check.
+# POV-Ray's shadow cache (povray-semantics.md 6.3) makes a pixel depend on the pixels
+# rendered before it; rendered alone, the cache starts empty.  Every pixel of LIST
+# ("x y d" lines) is rendered alone by POV-Ray (JOBS at a time); each must agree with
+# luz within 2/65535, and PATCHED becomes POV with those pixels replaced by their lone
+# renders, for a plain comparison against luz afterwards.  Sets XC_CACHE_BAD to the
+# pixels that do not agree ("" if none) and returns 1 if there are any.
+xc_cache_patch() {
+    _sc=$1 _pov=$2 _luz=$3 _pat=$4 _w=$5 _h=$6 _op=$7 _list=$8 _jobs=${9:-1}
+    cp "$_pov" "$_pat"
+    _tmp=$_pat.d
+    rm -rf "$_tmp" && mkdir -p "$_tmp"
+    _i=0
+    while read -r _x _y _d; do
+        (
+            xc_render_pov_pixel "$_sc" "$_tmp/$_i.ppm" "$_w" "$_h" "$_x" "$_y" "$_op" "$_tmp/$_i.log" ||
+                { echo "$_x,$_y(povray failed)" >"$_tmp/$_i.bad"; exit 0; }
+            _a=$(xc_pixel "$_tmp/$_i.ppm" "$_w" "$_h" "$_x" "$_y")
+            _b=$(xc_pixel "$_luz" "$_w" "$_h" "$_x" "$_y")
+            if ! echo "$_a $_b" | awk '{ for (c = 1; c <= 3; c++) { d = $c - $(c + 3); if (d < 0) d = -d; if (d > 2) exit 1 } }'; then
+                echo "$_x,$_y(pov alone $_a, luz $_b)" >"$_tmp/$_i.bad"
+            fi
+        ) &
+        _i=$((_i + 1))
+        [ $((_i % _jobs)) -eq 0 ] && wait
+    done <"$_list"
+    wait
+    _i=0
+    while read -r _x _y _d; do
+        [ -s "$_tmp/$_i.ppm" ] && [ ! -f "$_tmp/$_i.bad" ] && xc_copy_pixel "$_tmp/$_i.ppm" "$_pat" "$_w" "$_h" "$_x" "$_y"
+        _i=$((_i + 1))
+    done <"$_list"
+    XC_CACHE_BAD=$(cat "$_tmp"/*.bad 2>/dev/null | tr '\n' ' ' | sed 's/ $//')
+    rm -rf "$_tmp"
+    [ -z "$XC_CACHE_BAD" ]
+}

@@ -62,5 +62,11 @@ int lz_mesh_accel_intersect(const lz_mesh_accel *a, const lz_mesh *m, const lz_r
 /* Any hit with tmin < t < tmax. */
 int lz_mesh_accel_occluded(const lz_mesh_accel *a, const lz_mesh *m, const lz_ray *r,
                            double tmin, double tmax);
+/*
+ * Every triangle hit with tmin < t < tmax, in no particular order: the first
+ * cap ids go to prims; returns how many hits there were (may exceed cap).
+ */
+int lz_mesh_accel_all_hits(const lz_mesh_accel *a, const lz_mesh *m, const lz_ray *r, double tmin,
+                           double tmax, uint32_t *prims, int cap);
 
 #endif

@@ -649,6 +649,9 @@ typedef struct dray {
     double tmin, tmax; /* tmax: the nearest accepted hit so far */
     const lz_ray *r;
     int ready; /* sx, sy, sz are set at the first candidate: most rays never get one */
+    /* Every hit (lz_mesh_accel_all_hits): triangle ids, up to cap, and how many there were. */
+    uint32_t *col;
+    int ncol, capcol;
 } dray;
 
 static void setup_dray(dray *p, const mray *q, const lz_ray *r, double tmin, double tmax)
@@ -663,6 +666,8 @@ static void setup_dray(dray *p, const mray *q, const lz_ray *r, double tmin, dou
     p->tmax = tmax;
     p->r = r;
     p->ready = 0;
+    p->col = NULL;
+    p->ncol = p->capcol = 0;
 }
 
 static void dray_ready(dray *p)
@@ -743,7 +748,8 @@ static inline void prefetch_child(const lz_mesh_accel *a, int32_t c)
 #endif
 }
 
-/* Shared traversal; any = 1 stops at the first hit.  Returns 1 on a hit. */
+/* Shared traversal; any = 1 stops at the first hit, any = 2 collects every hit
+ * into p->col.  Returns 1 on a hit. */
 static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhit *h)
 {
     int32_t st[STACK_MAX];
@@ -866,6 +872,13 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
                 }
                 if (!(td > p->tmin && td < p->tmax))
                     continue;
+                if (any == 2) { /* every hit: collect, keep the range */
+                    if (p->ncol < p->capcol)
+                        p->col[p->ncol] = b->prim[i];
+                    p->ncol++;
+                    found = 1;
+                    continue;
+                }
                 h->prim = b->prim[i];
                 h->t = td;
                 memcpy(h->uvd, uvd, sizeof uvd);
@@ -1009,6 +1022,13 @@ LZ_AVX2_FN static int traverse8(const lz_mesh_accel *a, const mray *q, dray *p, 
                 }
                 if (!(td > p->tmin && td < p->tmax))
                     continue;
+                if (any == 2) { /* every hit: collect, keep the range */
+                    if (p->ncol < p->capcol)
+                        p->col[p->ncol] = b->prim[i];
+                    p->ncol++;
+                    found = 1;
+                    continue;
+                }
                 h->prim = b->prim[i];
                 h->t = td;
                 memcpy(h->uvd, uvd, sizeof uvd);
@@ -1075,4 +1095,29 @@ int lz_mesh_accel_occluded(const lz_mesh_accel *a, const lz_mesh *m, const lz_ra
         return traverse8(a, &q, &p, 1, &h);
 #endif
     return traverse(a, &q, &p, 1, &h);
+}
+
+int lz_mesh_accel_all_hits(const lz_mesh_accel *a, const lz_mesh *m, const lz_ray *r, double tmin,
+                           double tmax, uint32_t *prims, int cap)
+{
+    (void)m;
+    if (!a || a->nnodes == 0)
+        return 0;
+    mray q;
+    if (!setup_ray(&q, r))
+        return 0;
+    dray p;
+    setup_dray(&p, &q, r, tmin, tmax);
+    p.col = prims;
+    p.capcol = cap;
+    mhit h;
+#if LZ_BVH_AVX2
+    if (a->width == 8)
+        traverse8(a, &q, &p, 2, &h);
+    else
+        traverse(a, &q, &p, 2, &h);
+#else
+    traverse(a, &q, &p, 2, &h);
+#endif
+    return p.ncol;
 }

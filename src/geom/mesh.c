@@ -123,6 +123,117 @@ int lz_mesh_intersect_brute(const lz_mesh *m, const lz_ray *r, double tmin, doub
     return found;
 }
 
+/*
+ * POV-Ray's mesh does not report every hit.  Its tree (one triangle a leaf)
+ * is walked with a priority queue keyed by where the ray enters each box;
+ * every triangle hit is reported and becomes the best depth, and the walk
+ * stops as soon as the next key exceeds that best depth (mesh.cpp
+ * intersect_bbox_tree; no stop for a mesh with inside_vector).  A parent's
+ * box holds its children's, so leaves come off the queue in order of their
+ * own boxes' keys whatever the tree's shape, and the hits reported are a
+ * fixed function of the hits and their boxes: walk them by key, stop at the
+ * first key beyond the last depth.  The caller's tmin is applied only after
+ * that.  It matters only when a hit lies below tmin (a shadow ray re-hitting
+ * a crease at 1e-6 < t < 1e-3): whether a farther triangle is still reported
+ * then decides between light and shadow.
+ */
+
+/* A triangle's box as POV-Ray stores it (float corner and float lengths) and
+ * the ray's entry distance into it: its queue key. */
+static double pov_box_key(const lz_mesh *m, uint32_t k, const lz_ray *r)
+{
+    const uint32_t *ix = m->tris + 3 * (size_t)k;
+    const double o[3] = { r->o.x, r->o.y, r->o.z }, d[3] = { r->d.x, r->d.y, r->d.z };
+    double key = -HUGE_VAL;
+    for (int a = 0; a < 3; a++) {
+        if (d[a] == 0.0)
+            continue; /* parallel: the slab holds the whole ray (a hit is known) */
+        double lo = HUGE_VAL, hi = -HUGE_VAL;
+        for (int c = 0; c < 3; c++) {
+            double x = m->verts[3 * (size_t)ix[c] + a];
+            lo = x < lo ? x : lo;
+            hi = x > hi ? x : hi;
+        }
+        double ll = lz_f32(lo), len = lz_f32(hi - lo), inv = 1.0 / d[a];
+        double near = (ll - o[a]) * inv;
+        if (d[a] < 0.0)
+            near += len * inv;
+        key = near > key ? near : key;
+    }
+    return key;
+}
+
+#define POV_HITS_MAX 64
+
+typedef struct pov_hit {
+    double key, t, u, v;
+    uint32_t k;
+} pov_hit;
+
+/*
+ * The nearest hit within (lo, hi) among those POV-Ray's mesh reports (depths
+ * in mesh space).  Returns 1 and fills *hit, 0 if none, -1 if the ray has
+ * more hits than this emulation holds (the caller keeps its own answer).
+ */
+static int pov_reported_nearest(const lz_mesh *m, const lz_ray *l, double lo, double hi,
+                                lz_hit *hit)
+{
+    uint32_t ids[POV_HITS_MAX];
+    int n = 0;
+    if (m->accel) {
+        /* Candidates from the tree, a little wider than POV's [1e-6, 1e7]; POV's own
+         * test below decides. */
+        n = lz_mesh_accel_all_hits(m->accel, m, l, 0.5 * LZ_DEPTH_TOL, 2.0 * LZ_MAX_DISTANCE,
+                                   ids, POV_HITS_MAX);
+    } else {
+        for (uint32_t k = 0; k < m->ntris; k++) {
+            mesh_tri tr;
+            double t, u, v;
+            if (!setup_tri(m, k, &tr) || !hit_tri(&tr, l, -HUGE_VAL, HUGE_VAL, &t, &u, &v))
+                continue;
+            if (n < POV_HITS_MAX)
+                ids[n] = k;
+            n++;
+        }
+    }
+    if (n > POV_HITS_MAX)
+        return -1;
+    pov_hit h[POV_HITS_MAX];
+    int nh = 0;
+    for (int i = 0; i < n; i++) {
+        mesh_tri tr;
+        pov_hit x;
+        if (!setup_tri(m, ids[i], &tr) || !hit_tri(&tr, l, -HUGE_VAL, HUGE_VAL, &x.t, &x.u, &x.v))
+            continue;
+        x.k = ids[i];
+        x.key = pov_box_key(m, ids[i], l);
+        /* Insertion by key (ties: nearer first, then by triangle, so the result is fixed). */
+        int at = nh++;
+        while (at > 0 && (h[at - 1].key > x.key ||
+                          (h[at - 1].key == x.key &&
+                           (h[at - 1].t > x.t || (h[at - 1].t == x.t && h[at - 1].k > x.k))))) {
+            h[at] = h[at - 1];
+            at--;
+        }
+        h[at] = x;
+    }
+    double best = HUGE_VAL;
+    int found = 0;
+    for (int i = 0; i < nh; i++) {
+        if (h[i].key > best)
+            break; /* POV's walk ends here */
+        best = h[i].t;
+        if (h[i].t > lo && h[i].t < hi && (!found || h[i].t < hit->t)) {
+            hit->t = h[i].t;
+            hit->prim = (int)h[i].k;
+            hit->u = h[i].u;
+            hit->v = h[i].v;
+            found = 1;
+        }
+    }
+    return found;
+}
+
 /* The instance's ray in mesh space, direction normalised; returns len (0: unusable). */
 static double mesh_ray(const lz_object *o, const lz_ray *r, lz_ray *l)
 {
@@ -145,15 +256,7 @@ int lz_mesh_object_intersect(const lz_object *o, const lz_ray *r, double tmin, d
     double len = mesh_ray(o, r, &l);
     if (!(len > 0.0) || !m)
         return 0;
-    /*
-     * The caller's world limits as mesh depths, joined with POV's own [1e-6, 1e7].
-     * POV-Ray itself reports the hits its mesh tree finds before its priority
-     * queue passes the best depth so far, so a nearest hit below the caller's
-     * tmin (a shadow ray re-hitting a crease at 1e-6 < t < 1e-3) sometimes
-     * hides the farther triangles and sometimes not, by its tree's order.  luz
-     * reports the nearest hit beyond tmin, the order-independent choice; the
-     * cross-check's mesh_bunny scene measures what that leaves.
-     */
+    /* The caller's world limits as mesh depths, joined with POV's own [1e-6, 1e7]. */
     double lo = tmin * len, hi = tmax * len;
     if (lo < LZ_DEPTH_TOL)
         lo = LZ_DEPTH_TOL;
@@ -178,6 +281,28 @@ int lz_mesh_object_intersect(const lz_object *o, const lz_ray *r, double tmin, d
             hit->t = t;
             hit->u = u;
             hit->v = v;
+        }
+    }
+    /*
+     * With a hit below the caller's range as well, POV-Ray may not report this
+     * one (see pov_reported_nearest); without one, the nearest hit overall is
+     * this one and POV reports it.  Meshes with inside_vector report every hit.
+     */
+    if (lo > LZ_DEPTH_TOL && !o->u.mesh.has_inside) {
+        lz_hit near;
+        int below = m->accel ? lz_mesh_accel_intersect(m->accel, m, &l, LZ_DEPTH_TOL, lo, &near)
+                             : lz_mesh_intersect_brute(m, &l, LZ_DEPTH_TOL, lo, &near);
+        if (below) {
+            lz_hit rep;
+            int r2 = pov_reported_nearest(m, &l, lo, hi, &rep);
+            if (r2 == 0)
+                return 0;
+            if (r2 == 1) {
+                hit->t = rep.t;
+                hit->prim = rep.prim;
+                hit->u = rep.u;
+                hit->v = rep.v;
+            }
         }
     }
     hit->t /= len;

@@ -935,6 +935,65 @@ TEST(geom_mesh_transformed)
     mesh_free(m);
 }
 
+/* A mesh of the given triangles (each 3 float vertices), no shared vertices. */
+static lz_mesh *soup_mesh(const float (*tri)[3][3], int n)
+{
+    lz_mesh *m = calloc(1, sizeof *m);
+    m->nverts = 3 * (uint32_t)n;
+    m->ntris = (uint32_t)n;
+    m->verts = malloc(9 * (size_t)n * sizeof *m->verts);
+    m->tris = malloc(3 * (size_t)n * sizeof *m->tris);
+    memcpy(m->verts, tri, 9 * (size_t)n * sizeof *m->verts);
+    for (uint32_t i = 0; i < 3 * (uint32_t)n; i++)
+        m->tris[i] = i;
+    return m;
+}
+
+TEST(geom_mesh_reports_hits_as_povray)
+{
+    /*
+     * POV-Ray's mesh walks its triangles by where the ray enters their boxes and
+     * stops at the first box beyond the last hit; the caller's tmin comes after.
+     * A ray along +x from the origin: A crosses it at 5e-4 (box entered at 5e-4),
+     * B at 2e-3 (box entered at 2e-3), C at 3e-3 but C is tilted, so the ray
+     * starts inside C's box.
+     */
+    static const float A[3][3] = { { 5e-4f, -1, -1 }, { 5e-4f, 2, -1 }, { 5e-4f, -1, 2 } };
+    static const float B[3][3] = { { 2e-3f, -1, -1 }, { 2e-3f, 2, -1 }, { 2e-3f, -1, 2 } };
+    static const float C[3][3] = { { 3e-3f - 0.01f, -1, -1 }, { 3e-3f + 0.02f, 2, -1 }, { 3e-3f - 0.01f, -1, 2 } };
+    float ab[2][3][3], ac[2][3][3];
+    memcpy(ab[0], A, sizeof A);
+    memcpy(ab[1], B, sizeof B);
+    memcpy(ac[0], A, sizeof A);
+    memcpy(ac[1], C, sizeof C);
+    for (int tree = 0; tree < 2; tree++) {
+        lz_mesh *m1 = soup_mesh((const float (*)[3][3])ab, 2), *m2 = soup_mesh((const float (*)[3][3])ac, 2);
+        if (tree) {
+            m1->accel = lz_mesh_accel_build(m1, 1);
+            m2->accel = lz_mesh_accel_build(m2, 1);
+        }
+        lz_object o1 = mesh_obj(m1), o2 = mesh_obj(m2);
+        lz_ray r = ray(0, 0, 0, 1, 0, 0);
+        lz_hit h;
+        /* Whole range: the nearest, A, either way. */
+        CHECK(lz_geom_intersect(&o1, &r, 0, HUGE_VAL, &h));
+        CHECK_NEAR(h.t, 5e-4, 1e-9);
+        /* From 1e-3 (a shadow ray): POV-Ray stops after A, so B is not reported... */
+        CHECK(!lz_geom_intersect(&o1, &r, 1e-3, HUGE_VAL, &h));
+        /* ...but C, whose box the ray starts in, was reported before A. */
+        CHECK(lz_geom_intersect(&o2, &r, 1e-3, HUGE_VAL, &h));
+        CHECK_NEAR(h.t, 3e-3, 1e-9);
+        CHECK_EQ(h.prim, 1);
+        /* A mesh with inside_vector reports every hit (POV's walk never stops). */
+        o1.u.mesh.has_inside = 1;
+        o1.u.mesh.inside_vector = v3(0, 0, 1);
+        CHECK(lz_geom_intersect(&o1, &r, 1e-3, HUGE_VAL, &h));
+        CHECK_NEAR(h.t, 2e-3, 1e-9);
+        mesh_free(m1);
+        mesh_free(m2);
+    }
+}
+
 TEST(geom_mesh_inside)
 {
     lz_mesh *m = cube_mesh();
