@@ -74,3 +74,26 @@ for spec in "bun_zipper Bunny" "dragon_vrip_res2 Dragon" "san-miguel-architectur
     fi
     printf '%-26s %9s %9s %9s %9s %7s  %s\n' "$file" "$lt" "$pt" "${parse:--}" "${trace:--}" "$ratio" "$diff"
 done
+
+# mesh2 parsing alone: the San Miguel include (1M triangles) declared but not used, so
+# no tree is built; the whole luz process (reading, parsing, a 1x1 render) bounds it.
+inc=$OUT/san-miguel-architecture.inc
+if [ -f "$inc" ]; then
+    printf '#include "san-miguel-architecture.inc"\ncamera { location <0, 0, -5> look_at <0, 0, 0> }\n' \
+        >"$OUT/parse_only.pov"
+    best=
+    for run in 1 2 3; do
+        t0=$(now)
+        (cd "$OUT" && "$ROOT/build/luz" parse_only.pov -o parse_only.png -W 1 -H 1 -q -t 2 >/dev/null 2>&1)
+        t1=$(now)
+        t=$(elapsed "$t0" "$t1")
+        if [ -z "$best" ]; then
+            best=$t
+        else
+            best=$(echo "$best $t" | awk '{ print ($2 < $1) ? $2 : $1 }')
+        fi
+    done
+    printf 'mesh2 parse, San Miguel (%s MB of mesh2 text): luz %s s (best of 3, whole process: read, parse, a 1x1 render without the mesh)\n' \
+        "$(($(wc -c <"$inc") / 1000000))" "$best"
+fi
+
