@@ -73,6 +73,14 @@ int lz_geom_intersect(const lz_object *o, const lz_ray *r, double tmin, double t
     return 1;
 }
 
+int lz_geom_occluded(const lz_object *o, const lz_ray *r, double tmin, double tmax)
+{
+    if (o->shape == LZ_SHAPE_MESH)
+        return lz_mesh_object_occluded(o, r, tmin, tmax);
+    lz_hit h;
+    return lz_geom_intersect(o, r, tmin, tmax, &h);
+}
+
 int lz_geom_crossings(const lz_object *o, const lz_ray *r, double tmin, double tmax,
                       lz_crossing *out, int cap)
 {

@@ -40,6 +40,10 @@ lz_bbox lz_geom_bounds(const lz_object *o);
  */
 int lz_geom_intersect(const lz_object *o, const lz_ray *r, double tmin, double tmax, lz_hit *hit);
 
+/* Whether lz_geom_intersect would find a hit: 1 or 0.  Meshes answer with an
+ * any-hit search of their tree, which stops at the first hit (shadow rays). */
+int lz_geom_occluded(const lz_object *o, const lz_ray *r, double tmin, double tmax);
+
 /* All crossings with tmin < t < tmax, sorted by t; returns how many (at most cap written). */
 int lz_geom_crossings(const lz_object *o, const lz_ray *r, double tmin, double tmax,
                       lz_crossing *out, int cap);

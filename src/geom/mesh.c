@@ -310,6 +310,37 @@ int lz_mesh_object_intersect(const lz_object *o, const lz_ray *r, double tmin, d
     return hit->t > tmin && hit->t < tmax;
 }
 
+/*
+ * Any hit POV-Ray's mesh reports in (tmin, tmax): the tree's any-hit search,
+ * then, only if a hit also lies below tmin, the reported set as in
+ * lz_mesh_object_intersect.
+ */
+int lz_mesh_object_occluded(const lz_object *o, const lz_ray *r, double tmin, double tmax)
+{
+    const lz_mesh *m = o->u.mesh.mesh;
+    if (!m || !m->accel) {
+        lz_hit h;
+        return lz_mesh_object_intersect(o, r, tmin, tmax, &h);
+    }
+    lz_ray l;
+    double len = mesh_ray(o, r, &l);
+    if (!(len > 0.0))
+        return 0;
+    double lo = tmin * len, hi = tmax * len;
+    if (lo < LZ_DEPTH_TOL)
+        lo = LZ_DEPTH_TOL;
+    if (hi > LZ_MAX_DISTANCE)
+        hi = LZ_MAX_DISTANCE;
+    if (!lz_mesh_accel_occluded(m->accel, m, &l, lo, hi))
+        return 0;
+    if (lo > LZ_DEPTH_TOL && !o->u.mesh.has_inside &&
+        lz_mesh_accel_occluded(m->accel, m, &l, LZ_DEPTH_TOL, lo)) {
+        lz_hit rep;
+        return pov_reported_nearest(m, &l, lo, hi, &rep) != 0;
+    }
+    return 1;
+}
+
 int lz_mesh_object_crossings(const lz_object *o, const lz_ray *r, double tmin, double tmax,
                              lz_crossing *out, int cap)
 {

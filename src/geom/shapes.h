@@ -121,6 +121,7 @@ lz_bbox lz_triangle_bounds(const lz_object *o);
 
 int lz_mesh_object_intersect(const lz_object *o, const lz_ray *r, double tmin, double tmax,
                              lz_hit *hit);
+int lz_mesh_object_occluded(const lz_object *o, const lz_ray *r, double tmin, double tmax);
 int lz_mesh_object_crossings(const lz_object *o, const lz_ray *r, double tmin, double tmax,
                              lz_crossing *out, int cap);
 void lz_mesh_object_normal(const lz_hit *hit, lz_vec3 p_world, lz_vec3 *geometric,

@@ -150,8 +150,7 @@ static int occl_test(const occl_ctx *c, uint32_t i, const lz_ray *r, double tmin
     const lz_object *o = c->s->objects[i];
     if ((o->flags & c->skip) || (o->flags & c->need) != c->need)
         return 0;
-    lz_hit h;
-    return lz_geom_intersect(o, r, tmin, tmax, &h);
+    return lz_geom_occluded(o, r, tmin, tmax);
 }
 
 static int occl_leaf(void *ctx, uint32_t prim, const lz_ray *r, double tmin, double *tmax)

@@ -980,15 +980,20 @@ TEST(geom_mesh_reports_hits_as_povray)
         CHECK_NEAR(h.t, 5e-4, 1e-9);
         /* From 1e-3 (a shadow ray): POV-Ray stops after A, so B is not reported... */
         CHECK(!lz_geom_intersect(&o1, &r, 1e-3, HUGE_VAL, &h));
+        CHECK(!lz_geom_occluded(&o1, &r, 1e-3, HUGE_VAL));
+        CHECK(lz_geom_occluded(&o1, &r, 0, HUGE_VAL));
         /* ...but C, whose box the ray starts in, was reported before A. */
         CHECK(lz_geom_intersect(&o2, &r, 1e-3, HUGE_VAL, &h));
         CHECK_NEAR(h.t, 3e-3, 1e-9);
         CHECK_EQ(h.prim, 1);
+        CHECK(lz_geom_occluded(&o2, &r, 1e-3, HUGE_VAL));
+        CHECK(!lz_geom_occluded(&o2, &r, 1e-3, 2.5e-3));
         /* A mesh with inside_vector reports every hit (POV's walk never stops). */
         o1.u.mesh.has_inside = 1;
         o1.u.mesh.inside_vector = v3(0, 0, 1);
         CHECK(lz_geom_intersect(&o1, &r, 1e-3, HUGE_VAL, &h));
         CHECK_NEAR(h.t, 2e-3, 1e-9);
+        CHECK(lz_geom_occluded(&o1, &r, 1e-3, HUGE_VAL));
         mesh_free(m1);
         mesh_free(m2);
     }
