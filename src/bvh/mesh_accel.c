@@ -728,6 +728,44 @@ static inline int lowest_bit(int m)
 #endif
 }
 
+/*
+ * A block's candidates (mask, float t): each refined in double and kept if
+ * inside p's range.  any = 0 keeps the nearest (lowering p->tmax and *tmax),
+ * 1 answers at the first (returns 1), 2 collects them all into p->col.
+ */
+static inline int take_hits(const tri4 *b, int mask, const float t[4], dray *p, int any, mhit *h,
+                            int *found, float *tmax)
+{
+    for (int i = 0; mask && i < 4; i++) {
+        if (!(mask & (1 << i)))
+            continue;
+        mask &= ~(1 << i);
+        double td, uvd[3];
+        if (!refine(b, i, p, &td, uvd)) {
+            td = t[i]; /* float says hit, double says degenerate: keep float */
+            uvd[0] = uvd[1] = 1.0; /* u = v = 1/3 */
+            uvd[2] = 3.0;
+        }
+        if (!(td > p->tmin && td < p->tmax))
+            continue;
+        *found = 1;
+        if (any == 2) { /* every hit: collect, keep the range */
+            if (p->ncol < p->capcol)
+                p->col[p->ncol] = b->prim[i];
+            p->ncol++;
+            continue;
+        }
+        h->prim = b->prim[i];
+        h->t = td;
+        memcpy(h->uvd, uvd, sizeof uvd);
+        if (any)
+            return 1;
+        p->tmax = td;
+        *tmax = lz_sah_round_up(td);
+    }
+    return 0;
+}
+
 /* Children about to be visited: start fetching all their cache lines now. */
 static inline void prefetch_child(const lz_mesh_accel *a, int32_t c)
 {
@@ -860,34 +898,8 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
             else
 #endif
                 mask = tri_test_c(b, q, tmin, tmax, t);
-            for (int i = 0; mask && i < 4; i++) {
-                if (!(mask & (1 << i)))
-                    continue;
-                mask &= ~(1 << i);
-                double td, uvd[3];
-                if (!refine(b, i, p, &td, uvd)) {
-                    td = t[i]; /* float says hit, double says degenerate: keep float */
-                    uvd[0] = uvd[1] = 1.0; /* u = v = 1/3 */
-                    uvd[2] = 3.0;
-                }
-                if (!(td > p->tmin && td < p->tmax))
-                    continue;
-                if (any == 2) { /* every hit: collect, keep the range */
-                    if (p->ncol < p->capcol)
-                        p->col[p->ncol] = b->prim[i];
-                    p->ncol++;
-                    found = 1;
-                    continue;
-                }
-                h->prim = b->prim[i];
-                h->t = td;
-                memcpy(h->uvd, uvd, sizeof uvd);
-                found = 1;
-                if (any)
-                    return 1;
-                p->tmax = td;
-                tmax = lz_sah_round_up(td);
-            }
+            if (take_hits(b, mask, t, p, any, h, &found, &tmax))
+                return 1;
         }
         for (;;) {
             if (sp == 0)
@@ -1010,34 +1022,8 @@ LZ_AVX2_FN static int traverse8(const lz_mesh_accel *a, const mray *q, dray *p, 
             const tri4 *b = &a->blocks[~cur];
             float t[4];
             int mask = tri_test_sse(b, &sq, vtmin, _mm_set1_ps(tmax), t);
-            for (int i = 0; mask && i < 4; i++) {
-                if (!(mask & (1 << i)))
-                    continue;
-                mask &= ~(1 << i);
-                double td, uvd[3];
-                if (!refine(b, i, p, &td, uvd)) {
-                    td = t[i];
-                    uvd[0] = uvd[1] = 1.0;
-                    uvd[2] = 3.0;
-                }
-                if (!(td > p->tmin && td < p->tmax))
-                    continue;
-                if (any == 2) { /* every hit: collect, keep the range */
-                    if (p->ncol < p->capcol)
-                        p->col[p->ncol] = b->prim[i];
-                    p->ncol++;
-                    found = 1;
-                    continue;
-                }
-                h->prim = b->prim[i];
-                h->t = td;
-                memcpy(h->uvd, uvd, sizeof uvd);
-                found = 1;
-                if (any)
-                    return 1;
-                p->tmax = td;
-                tmax = lz_sah_round_up(td);
-            }
+            if (take_hits(b, mask, t, p, any, h, &found, &tmax))
+                return 1;
         }
         for (;;) {
             if (sp == 0)
@@ -1052,10 +1038,10 @@ LZ_AVX2_FN static int traverse8(const lz_mesh_accel *a, const mray *q, dray *p, 
 }
 #endif
 
-int lz_mesh_accel_intersect(const lz_mesh_accel *a, const lz_mesh *m, const lz_ray *r,
-                            double tmin, double tmax, lz_hit *hit)
+/* One query: mode 0 nearest hit, 1 any hit, 2 every hit (into col, up to cap). */
+static int query(const lz_mesh_accel *a, const lz_ray *r, double tmin, double tmax, int mode,
+                 mhit *h, uint32_t *col, int cap, int *ncol)
 {
-    (void)m;
     if (!a || a->nnodes == 0)
         return 0;
     mray q;
@@ -1063,14 +1049,25 @@ int lz_mesh_accel_intersect(const lz_mesh_accel *a, const lz_mesh *m, const lz_r
         return 0;
     dray p;
     setup_dray(&p, &q, r, tmin, tmax);
-    mhit h;
+    p.col = col;
+    p.capcol = cap;
 #if LZ_BVH_AVX2
-    if (a->width == 8 ? !traverse8(a, &q, &p, 0, &h) : !traverse(a, &q, &p, 0, &h))
-        return 0;
+    int found = a->width == 8 ? traverse8(a, &q, &p, mode, h) : traverse(a, &q, &p, mode, h);
 #else
-    if (!traverse(a, &q, &p, 0, &h))
-        return 0;
+    int found = traverse(a, &q, &p, mode, h);
 #endif
+    if (ncol)
+        *ncol = p.ncol;
+    return found;
+}
+
+int lz_mesh_accel_intersect(const lz_mesh_accel *a, const lz_mesh *m, const lz_ray *r,
+                            double tmin, double tmax, lz_hit *hit)
+{
+    (void)m;
+    mhit h;
+    if (!query(a, r, tmin, tmax, 0, &h, NULL, 0, NULL))
+        return 0;
     hit->t = h.t;
     hit->u = h.uvd[0] / h.uvd[2];
     hit->v = h.uvd[1] / h.uvd[2];
@@ -1082,42 +1079,16 @@ int lz_mesh_accel_occluded(const lz_mesh_accel *a, const lz_mesh *m, const lz_ra
                            double tmin, double tmax)
 {
     (void)m;
-    if (!a || a->nnodes == 0)
-        return 0;
-    mray q;
-    if (!setup_ray(&q, r))
-        return 0;
-    dray p;
-    setup_dray(&p, &q, r, tmin, tmax);
     mhit h;
-#if LZ_BVH_AVX2
-    if (a->width == 8)
-        return traverse8(a, &q, &p, 1, &h);
-#endif
-    return traverse(a, &q, &p, 1, &h);
+    return query(a, r, tmin, tmax, 1, &h, NULL, 0, NULL);
 }
 
 int lz_mesh_accel_all_hits(const lz_mesh_accel *a, const lz_mesh *m, const lz_ray *r, double tmin,
                            double tmax, uint32_t *prims, int cap)
 {
     (void)m;
-    if (!a || a->nnodes == 0)
-        return 0;
-    mray q;
-    if (!setup_ray(&q, r))
-        return 0;
-    dray p;
-    setup_dray(&p, &q, r, tmin, tmax);
-    p.col = prims;
-    p.capcol = cap;
     mhit h;
-#if LZ_BVH_AVX2
-    if (a->width == 8)
-        traverse8(a, &q, &p, 2, &h);
-    else
-        traverse(a, &q, &p, 2, &h);
-#else
-    traverse(a, &q, &p, 2, &h);
-#endif
-    return p.ncol;
+    int n = 0;
+    query(a, r, tmin, tmax, 2, &h, prims, cap, &n);
+    return n;
 }

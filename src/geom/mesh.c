@@ -248,20 +248,29 @@ static double mesh_ray(const lz_object *o, const lz_ray *r, lz_ray *l)
     return len;
 }
 
+/* The ray in mesh space and the caller's world limits as mesh depths, joined with
+ * POV's own [1e-6, 1e7]; returns len (0: unusable). */
+static double mesh_range(const lz_object *o, const lz_ray *r, double tmin, double tmax, lz_ray *l,
+                         double *lo, double *hi)
+{
+    double len = mesh_ray(o, r, l);
+    *lo = tmin * len;
+    *hi = tmax * len;
+    if (*lo < LZ_DEPTH_TOL)
+        *lo = LZ_DEPTH_TOL;
+    if (*hi > LZ_MAX_DISTANCE)
+        *hi = LZ_MAX_DISTANCE;
+    return len;
+}
+
 int lz_mesh_object_intersect(const lz_object *o, const lz_ray *r, double tmin, double tmax,
                              lz_hit *hit)
 {
     const lz_mesh *m = o->u.mesh.mesh;
     lz_ray l;
-    double len = mesh_ray(o, r, &l);
+    double lo, hi, len = mesh_range(o, r, tmin, tmax, &l, &lo, &hi);
     if (!(len > 0.0) || !m)
         return 0;
-    /* The caller's world limits as mesh depths, joined with POV's own [1e-6, 1e7]. */
-    double lo = tmin * len, hi = tmax * len;
-    if (lo < LZ_DEPTH_TOL)
-        lo = LZ_DEPTH_TOL;
-    if (hi > LZ_MAX_DISTANCE)
-        hi = LZ_MAX_DISTANCE;
     int ok = m->accel ? lz_mesh_accel_intersect(m->accel, m, &l, lo, hi, hit)
                       : lz_mesh_intersect_brute(m, &l, lo, hi, hit);
     if (!ok)
@@ -323,14 +332,9 @@ int lz_mesh_object_occluded(const lz_object *o, const lz_ray *r, double tmin, do
         return lz_mesh_object_intersect(o, r, tmin, tmax, &h);
     }
     lz_ray l;
-    double len = mesh_ray(o, r, &l);
+    double lo, hi, len = mesh_range(o, r, tmin, tmax, &l, &lo, &hi);
     if (!(len > 0.0))
         return 0;
-    double lo = tmin * len, hi = tmax * len;
-    if (lo < LZ_DEPTH_TOL)
-        lo = LZ_DEPTH_TOL;
-    if (hi > LZ_MAX_DISTANCE)
-        hi = LZ_MAX_DISTANCE;
     if (!lz_mesh_accel_occluded(m->accel, m, &l, lo, hi))
         return 0;
     if (lo > LZ_DEPTH_TOL && !o->u.mesh.has_inside &&
