@@ -13,7 +13,7 @@
  * pthreads taking 4096-ray chunks from an atomic counter, FTZ/DAZ on, time
  * from thread creation to join, 1 warm-up and the median of 5 runs.
  *
- * luz and Embree runs alternate, so both see the same load on a shared
+ * luz and Embree runs, at 1 and 2 threads, alternate, so all see the same load on a shared
  * machine; besides RAYS.md's wall-clock Mrays/s the table gives Mrays per
  * CPU-second of the tracing threads, and builds are also timed in CPU time,
  * which other jobs on the machine disturb less.  Memory is everything luz
@@ -548,40 +548,45 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
         double mr[2][3], mc[2][3];
         long hits[2][3];
         double sums[2][3];
-        for (int th = 1; th <= 2; th++) {
-            /* luz and Embree alternate run by run, so both see the same machine load. */
-            job J[2];
-            double times[2][64], cpus[2][64];
+        /*
+         * luz and Embree, 1 and 2 threads, all alternate run by run, so every figure
+         * and both ratios (luz/Embree, 2T/1T) see the same machine load.
+         */
+        job J[2][3];
+        double times[2][3][64], cpus[2][3][64];
+        for (int th = 1; th <= 2; th++)
             for (int tr = 0; tr < ntr; tr++) {
-                memset(&J[tr], 0, sizeof J[tr]);
-                J[tr].tracer = tr;
-                J[tr].query = s == 2 ? Q_ANY : Q_CLOSEST;
-                J[tr].coherent = s == 0;
-                J[tr].rays = s == 0 ? prim : inc;
-                J[tr].nrays = s == 0 ? NPRIMARY : NINCOH;
-                J[tr].mesh = &m;
-                J[tr].accel = acc;
+                job *jb = &J[tr][th];
+                memset(jb, 0, sizeof *jb);
+                jb->tracer = tr;
+                jb->query = s == 2 ? Q_ANY : Q_CLOSEST;
+                jb->coherent = s == 0;
+                jb->rays = s == 0 ? prim : inc;
+                jb->nrays = s == 0 ? NPRIMARY : NINCOH;
+                jb->mesh = &m;
+                jb->accel = acc;
 #ifdef LZ_BENCH_EMBREE
-                J[tr].escene = E[th].scene;
+                jb->escene = E[th].scene;
 #endif
-                J[tr].chunk_hits = ch_hits;
-                J[tr].chunk_sum = ch_sum;
-                run_once(&J[tr], th, &hits[tr][th], &sums[tr][th]); /* warm-up */
+                jb->chunk_hits = ch_hits;
+                jb->chunk_sum = ch_sum;
+                run_once(jb, th, &hits[tr][th], &sums[tr][th]); /* warm-up */
             }
-            for (int r = 0; r < g_runs; r++)
+        for (int r = 0; r < g_runs; r++)
+            for (int th = 1; th <= 2; th++)
                 for (int tr = 0; tr < ntr; tr++) {
                     long h;
                     double sm;
-                    times[tr][r] = run_once(&J[tr], th, &h, &sm);
-                    cpus[tr][r] = J[tr].cpu;
+                    times[tr][th][r] = run_once(&J[tr][th], th, &h, &sm);
+                    cpus[tr][th][r] = J[tr][th].cpu;
                     if (h != hits[tr][th] || sm != sums[tr][th])
                         printf("   WARNING: checksums changed between runs\n");
                 }
+        for (int th = 1; th <= 2; th++)
             for (int tr = 0; tr < ntr; tr++) {
-                mr[tr][th] = J[tr].nrays / median(times[tr], g_runs) / 1e6;
-                mc[tr][th] = J[tr].nrays / median(cpus[tr], g_runs) / 1e6 * th;
+                mr[tr][th] = J[tr][th].nrays / median(times[tr][th], g_runs) / 1e6;
+                mc[tr][th] = J[tr][th].nrays / median(cpus[tr][th], g_runs) / 1e6 * th;
             }
-        }
         for (int tr = 0; tr < ntr; tr++) {
             int nr = s == 0 ? NPRIMARY : NINCOH;
             char chk[96];
@@ -655,6 +660,10 @@ int main(int argc, char **argv)
             fprintf(stderr, "usage: %s [--models DIR] [--runs N] [--mesh NAME]... [--width8]\n", argv[0]);
             return 2;
         }
+    }
+    if (g_runs < 1 || g_runs > 64) {
+        fprintf(stderr, "%s: --runs takes 1 to 64\n", argv[0]);
+        return 2;
     }
     if (g_runs < 1 || g_runs > 64)
         g_runs = 5;
