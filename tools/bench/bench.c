@@ -526,6 +526,7 @@ static int bench_mesh(const char *dir, const char *name, int rotate_z_up)
     double ebpt = (double)E[1].bytes / m.ntris;
 #endif
     (void)ebuild;
+    (void)ebuild_cpu;
 
     int nch = (NINCOH + CHUNK - 1) / CHUNK;
     long *ch_hits = malloc(nch * sizeof *ch_hits);
