@@ -766,6 +766,31 @@ static inline int take_hits(const tri4 *b, int mask, const float t[4], dray *p, 
     return 0;
 }
 
+/* Inserts a child into c/d, kept sorted by distance, farthest first. */
+static inline void insert_far_first(int32_t *c, float *d, int *nc, int32_t child, float dist)
+{
+    int j = (*nc)++;
+    while (j > 0 && d[j - 1] < dist) {
+        d[j] = d[j - 1];
+        c[j] = c[j - 1];
+        j--;
+    }
+    d[j] = dist;
+    c[j] = child;
+}
+
+/* Pushes all but the nearest of the sorted children (farthest first); returns the nearest. */
+static inline int32_t push_all_but_nearest(const int32_t *c, const float *d, int nc, int32_t *st,
+                                           float *sd, int *sp)
+{
+    for (int i = 0; i < nc - 1 && *sp < STACK_MAX; i++) {
+        st[*sp] = c[i];
+        sd[*sp] = d[i];
+        (*sp)++;
+    }
+    return c[nc - 1];
+}
+
 /* Children about to be visited: start fetching all their cache lines now. */
 static inline void prefetch_child(const lz_mesh_accel *a, int32_t c)
 {
@@ -871,21 +896,9 @@ static int traverse(const lz_mesh_accel *a, const mray *q, dray *p, int any, mhi
                     int i = lowest_bit(mask);
                     mask &= mask - 1;
                     prefetch_child(a, n->child[i]);
-                    int j = nc++;
-                    while (j > 0 && d[j - 1] < tn[i]) {
-                        d[j] = d[j - 1];
-                        c[j] = c[j - 1];
-                        j--;
-                    }
-                    d[j] = tn[i];
-                    c[j] = n->child[i];
+                    insert_far_first(c, d, &nc, n->child[i], tn[i]);
                 }
-                for (int i = 0; i < nc - 1 && sp < STACK_MAX; i++) {
-                    st[sp] = c[i];
-                    sd[sp] = d[i];
-                    sp++;
-                }
-                cur = c[nc - 1];
+                cur = push_all_but_nearest(c, d, nc, st, sd, &sp);
                 continue;
             }
         } else {
@@ -1001,21 +1014,9 @@ LZ_AVX2_FN static int traverse8(const lz_mesh_accel *a, const mray *q, dray *p, 
                     int i = lowest_bit(mask);
                     mask &= mask - 1;
                     prefetch_child8(a, n->child[i]);
-                    int j = nc++;
-                    while (j > 0 && d[j - 1] < tn[i]) {
-                        d[j] = d[j - 1];
-                        c[j] = c[j - 1];
-                        j--;
-                    }
-                    d[j] = tn[i];
-                    c[j] = n->child[i];
+                    insert_far_first(c, d, &nc, n->child[i], tn[i]);
                 }
-                for (int i = 0; i < nc - 1 && sp < STACK_MAX; i++) {
-                    st[sp] = c[i];
-                    sd[sp] = d[i];
-                    sp++;
-                }
-                cur = c[nc - 1];
+                cur = push_all_but_nearest(c, d, nc, st, sd, &sp);
                 continue;
             }
         } else {
