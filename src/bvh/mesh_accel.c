@@ -178,72 +178,52 @@ static uint32_t count_nodes(const lz_sah_node *nodes, uint32_t slot, int width)
     return c;
 }
 
+/* Row r (bounds) and the child slots of wide node me, 4- or 8-wide. */
+static float *node_row(lz_mesh_accel *a, int32_t me, int r)
+{
+    return a->width == 8 ? a->nodes8[me].b[r] : a->nodes[me].b[r];
+}
+
+static int32_t *node_kids(lz_mesh_accel *a, int32_t me)
+{
+    return a->width == 8 ? a->nodes8[me].child : a->nodes[me].child;
+}
+
+/* Writes the wide node of binary slot (depth first); returns its index. */
 static int32_t collapse(collapse_ctx *c, uint32_t slot, int depth)
 {
     const lz_sah_node *nodes = c->t->nodes;
+    lz_mesh_accel *a = c->a;
+    const int w = a->width;
     uint32_t ch[8];
-    int nc = open_children(nodes, slot, ch, 4);
-    int32_t me = (int32_t)c->a->nnodes++;
-    memset(c->a->nodes[me].pad, 0, sizeof c->a->nodes[me].pad);
-    if (depth + 1 > c->a->depth)
-        c->a->depth = depth + 1;
-    for (int i = 0; i < 4; i++) {
-        node4 *n = &c->a->nodes[me]; /* the array never moves during the collapse */
+    int nc = open_children(nodes, slot, ch, w);
+    int32_t me = (int32_t)a->nnodes++;
+    if (w == 4)
+        memset(a->nodes[me].pad, 0, sizeof a->nodes[me].pad);
+    if (depth + 1 > a->depth)
+        a->depth = depth + 1;
+    for (int i = 0; i < w; i++) {
+        /* The arrays never move during the collapse. */
         if (i >= nc) {
             for (int k = 0; k < 3; k++) {
-                n->b[2 * k][i] = HUGE_VALF;
-                n->b[2 * k + 1][i] = -HUGE_VALF;
+                node_row(a, me, 2 * k)[i] = HUGE_VALF;
+                node_row(a, me, 2 * k + 1)[i] = -HUGE_VALF;
             }
-            n->child[i] = -1;
+            node_kids(a, me)[i] = -1;
             continue;
         }
         const lz_sah_node *bn = &nodes[ch[i]];
         for (int k = 0; k < 3; k++) {
-            n->b[2 * k][i] = bn->lo[k];
-            n->b[2 * k + 1][i] = bn->hi[k];
+            node_row(a, me, 2 * k)[i] = bn->lo[k];
+            node_row(a, me, 2 * k + 1)[i] = bn->hi[k];
         }
         if (bn->b & LZB_LEAF) {
-            uint32_t blk = c->a->nblocks++;
+            uint32_t blk = a->nblocks++;
             c->leaf_slot[blk] = ch[i];
-            n->child[i] = ~(int32_t)blk;
+            node_kids(a, me)[i] = ~(int32_t)blk;
         } else {
             int32_t sub = collapse(c, ch[i], depth + 1);
-            c->a->nodes[me].child[i] = sub;
-        }
-    }
-    return me;
-}
-
-static int32_t collapse8(collapse_ctx *c, uint32_t slot, int depth)
-{
-    const lz_sah_node *nodes = c->t->nodes;
-    uint32_t ch[8];
-    int nc = open_children(nodes, slot, ch, 8);
-    int32_t me = (int32_t)c->a->nnodes++;
-    if (depth + 1 > c->a->depth)
-        c->a->depth = depth + 1;
-    for (int i = 0; i < 8; i++) {
-        node8 *n = &c->a->nodes8[me];
-        if (i >= nc) {
-            for (int k = 0; k < 3; k++) {
-                n->b[2 * k][i] = HUGE_VALF;
-                n->b[2 * k + 1][i] = -HUGE_VALF;
-            }
-            n->child[i] = -1;
-            continue;
-        }
-        const lz_sah_node *bn = &nodes[ch[i]];
-        for (int k = 0; k < 3; k++) {
-            n->b[2 * k][i] = bn->lo[k];
-            n->b[2 * k + 1][i] = bn->hi[k];
-        }
-        if (bn->b & LZB_LEAF) {
-            uint32_t blk = c->a->nblocks++;
-            c->leaf_slot[blk] = ch[i];
-            n->child[i] = ~(int32_t)blk;
-        } else {
-            int32_t sub = collapse8(c, ch[i], depth + 1);
-            c->a->nodes8[me].child[i] = sub;
+            node_kids(a, me)[i] = sub;
         }
     }
     return me;
@@ -364,10 +344,7 @@ lz_mesh_accel *lz_mesh_accel_build(const lz_mesh *m, int threads)
         free(a);
         return NULL;
     }
-    if (a->width == 8)
-        collapse8(&c, 0, 0);
-    else
-        collapse(&c, 0, 0);
+    collapse(&c, 0, 0);
     a->blocks = alloc16((size_t)a->nblocks * sizeof *a->blocks);
     if (!a->blocks) {
         free(c.leaf_slot);

@@ -299,7 +299,7 @@ int lz_mesh_object_intersect(const lz_object *o, const lz_ray *r, double tmin, d
      */
     if (lo > LZ_DEPTH_TOL && !o->u.mesh.has_inside) {
         lz_hit near;
-        int below = m->accel ? lz_mesh_accel_intersect(m->accel, m, &l, LZ_DEPTH_TOL, lo, &near)
+        int below = m->accel ? lz_mesh_accel_occluded(m->accel, m, &l, LZ_DEPTH_TOL, lo)
                              : lz_mesh_intersect_brute(m, &l, LZ_DEPTH_TOL, lo, &near);
         if (below) {
             lz_hit rep;
